@@ -1,0 +1,46 @@
+# Build settings shared by every otslam target, and helpers to declare libraries and tests.
+
+# Determinism: gcc would contract a*b+c into FMA at -O2/-O3 on some targets, changing the last
+# bits of Box2D and of our own floating-point code between builds.
+add_compile_options(-ffp-contract=off)
+
+if(OTSLAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
+function(otslam_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(OTSLAM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# otslam_library(NAME SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])
+# Headers are included by their path from the repository root: #include "core/markers/order_type.h".
+function(otslam_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LINK} PRIVATE ${ARG_PRIVATE_LINK})
+  otslam_warnings(${name})
+endfunction()
+
+# otslam_test(NAME SOURCES ... LINK ... [LABELS ...])
+# One GoogleTest executable; its cases are registered with ctest one by one.
+function(otslam_test name)
+  if(NOT OTSLAM_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  otslam_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

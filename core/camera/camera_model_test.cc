@@ -1,0 +1,84 @@
+#include "core/camera/camera_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/calib3d.hpp>
+
+#include "core/io/input_error.h"
+
+namespace otslam::camera {
+namespace {
+
+TEST(CameraModel, ProjectMatchesOpenCV) {
+  const CameraModel model = ThesisCamera();
+  std::vector<cv::Point3d> points = {{0.1, -0.05, 0.5}, {-0.3, 0.2, 0.8}, {0.0, 0.0, 1.0}};
+  std::vector<cv::Point2d> expected;
+  cv::projectPoints(points, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), model.K(),
+                    model.DistortionCoefficients(), expected);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d px = model.Project({points[i].x, points[i].y, points[i].z});
+    EXPECT_NEAR(px.x(), expected[i].x, 1e-9);
+    EXPECT_NEAR(px.y(), expected[i].y, 1e-9);
+  }
+}
+
+TEST(CameraModel, UndistortInvertsProject) {
+  const CameraModel model = ThesisCamera();
+  for (double x : {-0.4, 0.0, 0.35}) {
+    for (double y : {-0.3, 0.1, 0.28}) {
+      const Eigen::Vector2d ray = model.Undistort(model.Project({x, y, 1.0}));
+      EXPECT_NEAR(ray.x(), x, 1e-9);
+      EXPECT_NEAR(ray.y(), y, 1e-9);
+    }
+  }
+}
+
+TEST(CameraModel, ScaledKeepsTheSameRays) {
+  const CameraModel model = ThesisCamera();
+  const CameraModel big = model.ScaledTo(1280, 960);
+  const Eigen::Vector3d p(0.1, 0.05, 0.7);
+  const Eigen::Vector2d small_px = model.Project(p);
+  const Eigen::Vector2d big_px = big.Project(p);
+  EXPECT_NEAR((big_px.x() + 0.5) / 2 - 0.5, small_px.x(), 1e-9);
+  EXPECT_NEAR((big_px.y() + 0.5) / 2 - 0.5, small_px.y(), 1e-9);
+}
+
+TEST(CameraModel, SaveLoadRoundTrip) {
+  const auto file = std::filesystem::temp_directory_path() / "otslam_camera_test.yaml";
+  const CameraModel model = ThesisCamera();
+  SaveCameraModel(file, model);
+  const CameraModel loaded = LoadCameraModel(file);
+  EXPECT_EQ(loaded.width, 640);
+  EXPECT_EQ(loaded.height, 480);
+  EXPECT_DOUBLE_EQ(loaded.fx, model.fx);
+  EXPECT_DOUBLE_EQ(loaded.cy, model.cy);
+  EXPECT_EQ(loaded.distortion, model.distortion);
+  std::filesystem::remove(file);
+}
+
+TEST(CameraModel, BadFilesNameTheKey) {
+  const auto file = std::filesystem::temp_directory_path() / "otslam_camera_bad.yaml";
+  std::ofstream(file) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\n";
+  try {
+    LoadCameraModel(file);
+    FAIL() << "expected an InputError";
+  } catch (const io::InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
+  }
+  std::filesystem::remove(file);
+  EXPECT_THROW(LoadCameraModel("/nonexistent/camera.yaml"), io::InputError);
+}
+
+TEST(CameraModel, IsValidExplains) {
+  CameraModel model = ThesisCamera();
+  model.fx = -1;
+  std::string why;
+  EXPECT_FALSE(model.IsValid(&why));
+  EXPECT_EQ(why, "focal lengths must be positive");
+  EXPECT_TRUE(ThesisCamera().IsValid(&why));
+}
+
+}  // namespace
+}  // namespace otslam::camera

@@ -1,0 +1,39 @@
+#include "core/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace otslam::io {
+namespace {
+
+std::string Read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(WriteFileAtomically, ReplacesContentsAndLeavesNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / "otslam_atomic_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  WriteFileAtomically(dir / "map.json", "first");
+  WriteFileAtomically(dir / "map.json", "second");
+  EXPECT_EQ(Read(dir / "map.json"), "second");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WriteFileAtomically, UnwritableDirectoryThrowsWithPath) {
+  try {
+    WriteFileAtomically("/nonexistent-dir/map.json", "x");
+    FAIL() << "expected an error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/map.json"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace otslam::io

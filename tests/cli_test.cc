@@ -1,0 +1,74 @@
+// The program as a user meets it: help, version, exit codes and error messages.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome RunOtslam(const std::string& args) {
+  const std::string command = std::string(OTSLAM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+TEST(Cli, HelpListsSubcommands) {
+  const Outcome out = RunOtslam("--help");
+  EXPECT_EQ(out.exit_code, 0);
+  EXPECT_THAT(out.output, HasSubstr("Subcommands:"));
+  EXPECT_THAT(out.output, HasSubstr("backends"));
+}
+
+TEST(Cli, EverySubcommandHasItsOwnHelp) {
+  const Outcome all = RunOtslam("--help");
+  // Subcommand names are the first word of the indented lines after "Subcommands:".
+  const auto start = all.output.find("Subcommands:");
+  ASSERT_NE(start, std::string::npos);
+  std::istringstream lines(all.output.substr(start));
+  std::string line;
+  std::getline(lines, line);
+  int checked = 0;
+  while (std::getline(lines, line) && line.rfind("  ", 0) == 0) {
+    const std::string name = line.substr(2, line.find(' ', 2) - 2);
+    const Outcome out = RunOtslam(name + " --help");
+    EXPECT_EQ(out.exit_code, 0) << name;
+    EXPECT_THAT(out.output, HasSubstr("Usage:")) << name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+  const Outcome out = RunOtslam("--version");
+  EXPECT_EQ(out.exit_code, 0);
+  EXPECT_THAT(out.output, HasSubstr("otslam 0."));
+}
+
+TEST(Cli, UnknownOptionExitsTwoWithMessage) {
+  const Outcome out = RunOtslam("backends --frobnicate");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_THAT(out.output, HasSubstr("--frobnicate"));
+  EXPECT_THAT(out.output, HasSubstr("otslam --help"));
+}
+
+TEST(Cli, UnknownSubcommandAndMissingSubcommandExitTwo) {
+  EXPECT_EQ(RunOtslam("fly").exit_code, 2);
+  EXPECT_EQ(RunOtslam("").exit_code, 2);
+  EXPECT_EQ(RunOtslam("backends --bogus").exit_code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,10 @@
+# The otslam program. It links whatever it needs: the core and every backend this build has.
+configure_file(otslam/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/otslam/version.h)
+
+add_executable(otslam
+  otslam/main.cc
+  otslam/backends.cc
+  otslam/cmd_backends.cc)
+target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)
+otslam_warnings(otslam)

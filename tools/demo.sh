@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds, and runs the main job: a simulated exploration of the thesis
+# arena, writing the map, its pictures and a report. This is the README's first command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+otslam=build/release/tools/otslam
+if ! "$otslam" run --help >/dev/null 2>&1; then
+  echo "demo: 'otslam run' is not built yet: the simulator and the mission are still open work"
+  echo "demo: (see README, 'What works today'). Nothing was run."
+  exit 1
+fi
+"$otslam" run scenarios/thesis-test1.yaml --out out/thesis-test1
+echo "demo: map, pictures and report are in out/thesis-test1/ (start with report.md)"

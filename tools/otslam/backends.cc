@@ -1,0 +1,8 @@
+// The one place that knows which backends exist; the core only sees hal::Robot.
+#include "tools/otslam/commands.h"
+
+namespace otslam::cli {
+
+void RegisterBackends(hal::BackendRegistry& /*registry*/) {}
+
+}  // namespace otslam::cli
