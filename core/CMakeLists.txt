@@ -1,19 +1,15 @@
 # The core: everything that thinks. It links no backend (no Box2D, OSMesa, libgpiod, libcamera);
-# tests/dependency_rule_test.sh checks that this stays true.
-otslam_library(otslam_core
-  SOURCES
-    io/input_error.cc io/yaml_fields.cc io/atomic_file.cc
-    util/log.cc
-    geometry/pose2.cc
-    camera/camera_model.cc
-    markers/marker_model.cc
-  PUBLIC_LINK otslam_hal Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d yaml-cpp
-              nlohmann_json::nlohmann_json Ceres::ceres)
+# the dependency_rule test checks that this stays true. Each module adds its sources and tests
+# from its own folder.
+add_library(otslam_core STATIC)
+target_include_directories(otslam_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(otslam_core PUBLIC
+  otslam_hal Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d yaml-cpp
+  nlohmann_json::nlohmann_json Ceres::ceres)
+otslam_warnings(otslam_core)
 
-otslam_test(core_test
-  SOURCES
-    io/yaml_fields_test.cc io/atomic_file_test.cc
-    geometry/pose2_test.cc
-    camera/camera_model_test.cc
-    markers/marker_model_test.cc
-  LINK otslam_core opencv_imgcodecs)
+add_subdirectory(io)
+add_subdirectory(util)
+add_subdirectory(geometry)
+add_subdirectory(camera)
+add_subdirectory(markers)

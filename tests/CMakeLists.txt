@@ -3,8 +3,10 @@ otslam_test(cli_test SOURCES cli_test.cc LINK otslam_core)
 target_compile_definitions(cli_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
 add_dependencies(cli_test otslam)
 
-# The core must not depend on any backend: no backend header included, no backend library in the
-# core's own test binary (which links the core and nothing else of ours).
+# The core must not depend on any backend: no backend header included in core/ or the hal/
+# interfaces, and no backend library in what otslam_core and otslam_hal link.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_links.txt
+     CONTENT "otslam_core: $<TARGET_PROPERTY:otslam_core,LINK_LIBRARIES>\notslam_hal: $<TARGET_PROPERTY:otslam_hal,LINK_LIBRARIES>\n")
 add_test(NAME dependency_rule
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule_test.sh ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:core_test>)
+                 ${CMAKE_CURRENT_BINARY_DIR}/core_links.txt)

@@ -4,7 +4,22 @@ configure_file(otslam/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/o
 add_executable(otslam
   otslam/main.cc
   otslam/backends.cc
-  otslam/cmd_backends.cc)
+  otslam/cmd_backends.cc
+  # Markers: detection.
+
+  # Markers: printing and camera calibration.
+
+  # Simulator.
+
+  # Mission.
+
+  # Robot servers.
+
+)
 target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)
 otslam_warnings(otslam)
+# Simulator.
+
+# Raspberry Pi and remote backends.
+

@@ -3,6 +3,14 @@
 
 namespace otslam::cli {
 
-void RegisterBackends(hal::BackendRegistry& /*registry*/) {}
+void RegisterBackends(hal::BackendRegistry& registry) {
+  // Simulator.
+
+  // Raspberry Pi.
+
+  // Remote robot.
+
+  (void)registry;
+}
 
 }  // namespace otslam::cli

@@ -25,6 +25,17 @@ struct Context {
 };
 
 void AddBackendsCommand(CLI::App& app, Context& context);
+// Markers: detection.
+
+// Markers: printing and camera calibration.
+
+// Simulator: rendering.
+
+// Simulator: motion characterisation and fitting.
+
+// Mission: scenario runs.
+
+// Robot servers.
 
 // Registers every backend this build was compiled with.
 void RegisterBackends(hal::BackendRegistry& registry);

@@ -24,6 +24,17 @@ int Main(int argc, char** argv) {
   Context context;
   RegisterBackends(context.backends);
   AddBackendsCommand(app, context);
+  // Markers: detection.
+
+  // Markers: printing and camera calibration.
+
+  // Simulator: rendering.
+
+  // Simulator: motion characterisation and fitting.
+
+  // Mission: scenario runs.
+
+  // Robot servers.
 
   try {
     app.parse(argc, argv);

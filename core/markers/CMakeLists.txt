@@ -1,0 +1,2 @@
+target_sources(otslam_core PRIVATE marker_model.cc)
+otslam_test(core_markers_test SOURCES marker_model_test.cc LINK otslam_core opencv_imgcodecs)

@@ -1,0 +1,1 @@
+target_sources(otslam_core PRIVATE log.cc)
