@@ -42,6 +42,9 @@ struct World {
   std::vector<Box> boxes;
   std::vector<PlacedMarker> markers;
   // Lighting, textures: added by the renderer's work (see worlds/README.md).
+
+  // True when `p` (floor, metres) lies strictly inside the walls' inner outline.
+  bool IsInsideWalls(const Eigen::Vector2d& p) const;
 };
 
 }  // namespace otslam::sim

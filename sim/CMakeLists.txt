@@ -1,0 +1,20 @@
+# The simulated robot behind hal::Robot: world files, Box2D skid-steer physics, the OSMesa camera,
+# the ultrasonic sensor and the battery. It may use the core's marker and camera models (one
+# source of truth for what the detector will read); the core never includes sim/.
+find_package(box2d 2.4 CONFIG REQUIRED)
+# Link OSMesa directly and never find_package(OpenGL): libGL/libOpenGL before libOSMesa binds the
+# gl* calls to GLVND and the renderer crashes.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+
+add_library(otslam_sim STATIC world.cc)
+target_include_directories(otslam_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(otslam_sim PUBLIC otslam_core otslam_hal box2d::box2d PkgConfig::OSMESA
+                                        PkgConfig::GLU)
+otslam_warnings(otslam_sim)
+
+# World files and rendering.
+
+# Robot model, physics, sensors and the sim backend.
+
+otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)
