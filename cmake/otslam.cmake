@@ -12,6 +12,11 @@ endif()
 # Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
 function(otslam_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  # gcc 12 reports false -Wrestrict errors inside std::string concatenation at -O2
+  # (GCC bug 105329); the warning stays on for other compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(OTSLAM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
