@@ -14,6 +14,8 @@ target_link_libraries(otslam_sim PUBLIC otslam_core otslam_hal box2d::box2d PkgC
 otslam_warnings(otslam_sim)
 
 # World files and rendering.
+target_sources(otslam_sim PRIVATE world_loader.cc)
+otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
 
