@@ -10,3 +10,9 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_links.txt
 add_test(NAME dependency_rule
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/core_links.txt)
+
+# Printing and calibration commands, end to end.
+otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
+            LINK otslam_core opencv_imgcodecs)
+target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+add_dependencies(cli_markers_calibrate_test otslam)

@@ -1,30 +1,17 @@
 // The program as a user meets it: help, version, exit codes and error messages.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
+
+#include "tests/run_otslam.h"
 
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome RunOtslam(const std::string& args) {
-  const std::string command = std::string(OTSLAM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using otslam::cli_testing::Outcome;
+using otslam::cli_testing::RunOtslam;
 
 TEST(Cli, HelpListsSubcommands) {
   const Outcome out = RunOtslam("--help");

@@ -8,6 +8,7 @@ add_executable(otslam
   # Markers: detection.
 
   # Markers: printing and camera calibration.
+  otslam/cmd_markers.cc
 
   # Simulator.
 

@@ -9,13 +9,14 @@ packages=(
   cmake g++ ninja-build pkg-config ccache clang-format
   # core
   libeigen3-dev libopencv-dev libceres-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libcairo2-dev
+  libcairo2-dev fonts-dejavu-core
   # simulator
   libbox2d-dev libosmesa6-dev libglu1-mesa-dev
   # Raspberry Pi backend (always compiled, also off the Pi)
   libgpiod-dev libcamera-dev
   # tests and benchmarks (with the peers we measure against)
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev libopencv-contrib-dev
+  poppler-utils librsvg2-bin
 )
 
 missing=()

@@ -1,2 +1,2 @@
-target_sources(otslam_core PRIVATE camera_model.cc)
+target_sources(otslam_core PRIVATE camera_model.cc calibration.cc)
 otslam_test(core_camera_test SOURCES camera_model_test.cc LINK otslam_core)

@@ -28,6 +28,7 @@ void AddBackendsCommand(CLI::App& app, Context& context);
 // Markers: detection.
 
 // Markers: printing and camera calibration.
+void AddMarkersCommand(CLI::App& app, Context& context);
 
 // Simulator: rendering.
 

@@ -27,6 +27,7 @@ int Main(int argc, char** argv) {
   // Markers: detection.
 
   // Markers: printing and camera calibration.
+  AddMarkersCommand(app, context);
 
   // Simulator: rendering.
 
