@@ -18,5 +18,13 @@ target_sources(otslam_sim PRIVATE world_loader.cc)
 otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_motion_tables.csv OTSLAM_MOTION_TABLES_CSV)
+configure_file(motion_tables_data.cc.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc @ONLY)
+target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc
+               square_room.cc motion_tables.cc motion_experiment.cc
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc)
+otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
+            LINK otslam_sim)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)

@@ -1,0 +1,43 @@
+// The thesis's motion characterisation measured on the simulator's ground truth: put the robot
+// down, run one timed primitive, let it settle, and compare the poses before and after. Fast
+// (no rendering), this is what `otslam fit-motion` and the tables-bar test use; `otslam
+// characterize` repeats the same experiment with a camera and the marker detector instead.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "sim/motion_tables.h"
+#include "sim/robot_model.h"
+
+namespace otslam::sim {
+
+// One run's outcome in the tables' units (see MotionRow).
+struct MotionMeasure {
+  double deg = 0.0;
+  double cm = 0.0;
+};
+
+// From the robot's poses before and after a run, and where on the robot the marker sits (B).
+MotionMeasure MeasureFromPoses(MotionKind kind, const geometry::Pose2& before,
+                               const geometry::Pose2& after, const Eigen::Vector2d& marker_in_b);
+// Mean and sample standard deviation of the runs.
+MotionRow Summarize(double t_s, const std::vector<MotionMeasure>& runs);
+
+struct MotionExperimentOptions {
+  int runs = 10;                  // per duration, as in the thesis
+  std::uint64_t seed = 1;         // each duration gets its own robot seeded seed + row index
+  double battery_level = -1.0;    // < 0: the model's nominal level
+  double settle_s = 0.5;          // wait after the primitive before measuring
+};
+
+// Runs of `kind` for `t_s` on a fresh simulated robot on an open floor (one robot for all the
+// runs, put back between them as the thesis did by hand).
+std::vector<MotionMeasure> SimulateMotionRuns(const RobotModel& model, MotionKind kind, double t_s,
+                                              const MotionExperimentOptions& options);
+// The whole table at the thesis's durations.
+std::vector<MotionRow> SimulateMotionTable(const RobotModel& model, MotionKind kind,
+                                           const MotionExperimentOptions& options);
+
+}  // namespace otslam::sim

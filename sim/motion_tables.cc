@@ -1,0 +1,161 @@
+#include "sim/motion_tables.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/io/input_error.h"
+
+namespace otslam::sim {
+
+extern const char* const kThesisMotionTablesCsv;
+
+const char* MotionKindName(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::kTurn:
+      return "turn";
+    case MotionKind::kArc:
+      return "arc";
+    case MotionKind::kStraight:
+      return "straight";
+  }
+  return "unknown";
+}
+
+hal::Motion PrimitiveOf(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::kTurn:
+      return hal::Motion::kTurnLeft;
+    case MotionKind::kArc:
+      return hal::Motion::kArcLeft;
+    case MotionKind::kStraight:
+      return hal::Motion::kForward;
+  }
+  return hal::Motion::kStop;
+}
+
+namespace {
+
+std::vector<std::string> SplitCommas(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+std::array<MotionTable, 3> ParseMotionTablesCsv(const std::string& text,
+                                                const std::string& origin) {
+  std::array<MotionTable, 3> tables;
+  for (MotionKind kind : kMotionKinds) tables[static_cast<int>(kind)].kind = kind;
+  std::istringstream in(text);
+  int line_number = 0;
+  bool header_seen = false;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;
+    auto fail = [&](const std::string& why) { throw io::InputError(origin, line_number, "", why); };
+    if (!header_seen) {
+      if (line != "table,t_s,deg_mean,deg_sd,cm_mean,cm_sd") fail("unexpected header");
+      header_seen = true;
+      continue;
+    }
+    const auto cells = SplitCommas(line);
+    if (cells.size() != 6) fail("expected 6 comma-separated cells");
+    MotionTable* table = nullptr;
+    for (MotionKind kind : kMotionKinds) {
+      if (cells[0] == MotionKindName(kind)) table = &tables[static_cast<int>(kind)];
+    }
+    if (!table) fail("unknown table '" + cells[0] + "' (expected turn, arc or straight)");
+    double values[5];
+    bool present[5];
+    for (int i = 0; i < 5; ++i) {
+      const std::string& cell = cells[i + 1];
+      present[i] = !cell.empty();
+      values[i] = 0.0;
+      if (!present[i]) continue;
+      auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), values[i]);
+      if (ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(values[i])) {
+        fail("expected a number, got '" + cell + "'");
+      }
+    }
+    if (!present[0] || !present[3] || !present[4] || present[1] != present[2]) {
+      fail("t_s and the cm columns are required, the degree columns both or neither");
+    }
+    table->rows.push_back({values[0], values[1], values[2], values[3], values[4], present[1]});
+  }
+  return tables;
+}
+
+const std::array<MotionTable, 3>& ThesisMotionTables() {
+  static const std::array<MotionTable, 3> tables =
+      ParseMotionTablesCsv(kThesisMotionTablesCsv, "sim/data/thesis_motion_tables.csv");
+  return tables;
+}
+
+BarQuantity BarQuantityOf(MotionKind kind, const MotionRow& row) {
+  if (kind == MotionKind::kStraight) return {row.cm_mean, row.cm_sd};
+  return {row.deg_mean, row.deg_sd};
+}
+
+BarVerdict CheckBar(MotionKind kind, const MotionRow& measured, const MotionRow& simulated) {
+  const BarQuantity m = BarQuantityOf(kind, measured);
+  const BarQuantity s = BarQuantityOf(kind, simulated);
+  BarVerdict verdict;
+  verdict.mean_tolerance = std::max(m.sd, kind == MotionKind::kStraight ? 1.0 : 2.0);
+  verdict.mean_ok = std::abs(s.mean - m.mean) <= verdict.mean_tolerance;
+  verdict.sd_ok = s.sd >= m.sd / 2.0 && s.sd <= m.sd * 2.0;
+  return verdict;
+}
+
+std::string RowsToCsv(const std::vector<MotionRow>& rows) {
+  std::string out = "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n";
+  char line[160];
+  for (const MotionRow& r : rows) {
+    std::snprintf(line, sizeof line, "%.2f,%.3f,%.3f,%.3f,%.3f\n", r.t_s, r.deg_mean, r.deg_sd,
+                  r.cm_mean, r.cm_sd);
+    out += line;
+  }
+  return out;
+}
+
+std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& simulated) {
+  const MotionTable& measured = ThesisMotionTables()[static_cast<int>(kind)];
+  static const char* kTitles[] = {"Table 3.3, turn in place (Giro)",
+                                  "Table 3.4, arc turn (Avance-Giro)",
+                                  "Table 3.5, straight (Avance)"};
+  const bool straight = kind == MotionKind::kStraight;
+  std::string out = std::string(kTitles[static_cast<int>(kind)]) + ": simulated | measured\n";
+  out += straight ? "  t(s) |   deg    sd |   cm    sd || thesis cm    sd | bar\n"
+                  : "  t(s) |   deg    sd |  Y cm    sd || thesis deg    sd  Y cm    sd | bar\n";
+  char line[200];
+  for (const MotionRow& s : simulated) {
+    const MotionRow* m = nullptr;
+    for (const MotionRow& row : measured.rows) {
+      if (std::abs(row.t_s - s.t_s) < 1e-9) m = &row;
+    }
+    std::snprintf(line, sizeof line, "  %4.2f | %6.2f %5.2f | %5.2f %5.2f ||", s.t_s, s.deg_mean,
+                  s.deg_sd, s.cm_mean, s.cm_sd);
+    out += line;
+    if (!m) {
+      out += " (no measured row)\n";
+      continue;
+    }
+    const BarVerdict v = CheckBar(kind, *m, s);
+    const char* verdict = v.ok() ? "ok" : !v.mean_ok && !v.sd_ok ? "MEAN SD" : !v.mean_ok ? "MEAN" : "SD";
+    if (straight) {
+      std::snprintf(line, sizeof line, "    %6.2f %5.2f | %s\n", m->cm_mean, m->cm_sd, verdict);
+    } else {
+      std::snprintf(line, sizeof line, "    %7.2f %5.2f %5.2f %5.2f | %s\n", m->deg_mean,
+                    m->deg_sd, m->cm_mean, m->cm_sd, verdict);
+    }
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace otslam::sim

@@ -1,0 +1,202 @@
+#include "sim/sim_robot.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace otslam::sim {
+namespace {
+
+// Per-side directions of the timed primitives (Table 3.1; the vendor's motor bytes).
+struct SideDirections {
+  double left;
+  double right;
+};
+
+SideDirections DirectionsOf(hal::Motion motion) {
+  switch (motion) {
+    case hal::Motion::kTurnLeft:
+      return {-1.0, 1.0};
+    case hal::Motion::kForward:
+      return {1.0, 1.0};
+    case hal::Motion::kTurnRight:
+      return {1.0, -1.0};
+    case hal::Motion::kBackward:
+      return {-1.0, -1.0};
+    case hal::Motion::kStop:
+      return {0.0, 0.0};
+    case hal::Motion::kArcLeft:
+      return {0.0, 1.0};
+    case hal::Motion::kArcRight:
+      return {1.0, 0.0};
+  }
+  return {0.0, 0.0};
+}
+
+}  // namespace
+
+bool SimOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.yaw))) {
+    return fail("the start pose must be finite");
+  }
+  if (battery_level > 1.0 || std::isnan(battery_level)) {
+    return fail("the battery level must be at most 1");
+  }
+  if (!(trajectory_period_s > 0.0)) return fail("the trajectory period must be positive");
+  return camera.IsValid(error);
+}
+
+SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
+    : model_(std::move(model)),
+      options_(std::move(options)),
+      physics_(world, model_, options_.start),
+      battery_(model_.battery, model_.motor.driver_drop_v,
+               options_.battery_level < 0.0 ? model_.battery.nominal_level
+                                            : options_.battery_level),
+      rng_(options_.seed),
+      step_(hal::Seconds(model_.physics_step_s)) {
+  assert(model_.IsValid(nullptr));
+  assert(options_.IsValid(nullptr));
+  truth_.world = std::move(world);
+  truth_.pose = physics_.Pose();
+  truth_.battery_level = battery_.level();
+  Sample();
+}
+
+SimRobot::~SimRobot() = default;
+
+void SimRobot::StepOnce() {
+  physics_.Step(battery_.MotorFactor());
+  battery_.Drain(physics_.MotorCurrent(), model_.physics_step_s);
+  now_ += step_;
+  ++steps_;
+  truth_.pose = physics_.Pose();
+  truth_.battery_level = battery_.level();
+  for (Touch& touch : physics_.TakeTouches()) {
+    truth_.collisions.push_back({now_, std::move(touch.what), touch.speed_mps, touch.point});
+  }
+  if (now_ >= next_sample_) Sample();
+}
+
+void SimRobot::Sample() {
+  if (!truth_.trajectory.empty() && truth_.trajectory.back().time == now_) {
+    truth_.trajectory.back().pose = truth_.pose;
+  } else {
+    truth_.trajectory.push_back({now_, truth_.pose});
+  }
+  next_sample_ = now_ + hal::Seconds(options_.trajectory_period_s);
+}
+
+hal::Status SimRobot::WaitUntil(hal::Timestamp t) {
+  while (now_ < t) StepOnce();
+  return {};
+}
+
+hal::Status SimRobot::Run(hal::Motion motion, hal::Duration duration) {
+  const double seconds = hal::ToSeconds(duration);
+  if (!(seconds >= 0.0) || seconds > model_.drive.max_duration_s) {
+    return {hal::StatusCode::kInvalidArgument,
+            std::string("drive: ") + hal::MotionName(motion) + " for " + std::to_string(seconds) +
+                " s refused (allowed 0 to " + std::to_string(model_.drive.max_duration_s) + " s)"};
+  }
+  if (motion == hal::Motion::kStop) return Stop();
+  // Draw in a fixed order whatever the model's sds are, so that changing one sd does not shift
+  // every later random number.
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double jitter = model_.variation.duration_sd_s * unit(rng_);
+  const double left_factor = 1.0 + model_.variation.side_speed_sd * unit(rng_);
+  const double right_factor = 1.0 + model_.variation.side_speed_sd * unit(rng_);
+  const SideDirections dir = DirectionsOf(motion);
+  const double duty = model_.drive.primitive_duty;
+  physics_.SetDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);
+  hal::Status status = WaitFor(hal::Seconds(std::max(0.0, seconds + jitter)));
+  physics_.SetDuty(0.0, 0.0);
+  Sample();
+  return status;
+}
+
+hal::Status SimRobot::SetWheelDuty(double left, double right) {
+  if (!(std::abs(left) <= 1.0 && std::abs(right) <= 1.0)) {
+    return {hal::StatusCode::kInvalidArgument, "drive: wheel duty must be in [-1, 1]"};
+  }
+  physics_.SetDuty(left, right);
+  return {};
+}
+
+hal::Status SimRobot::Stop() {
+  physics_.SetDuty(0.0, 0.0);
+  return {};
+}
+
+hal::Status SimRobot::SetAngle(double angle_rad) {
+  const CameraMountModel& mount = model_.camera;
+  if (!(angle_rad >= mount.pan_min_rad && angle_rad <= mount.pan_max_rad)) {
+    return {hal::StatusCode::kInvalidArgument,
+            "pan: " + std::to_string(angle_rad) + " rad is outside the servo's range [" +
+                std::to_string(mount.pan_min_rad) + ", " + std::to_string(mount.pan_max_rad) +
+                "]"};
+  }
+  const double travel = std::abs(angle_rad - truth_.pan_rad);
+  hal::Status status =
+      WaitFor(hal::Seconds(travel / mount.pan_speed_radps + (travel > 0 ? mount.pan_settle_s : 0)));
+  truth_.pan_rad = angle_rad;
+  return status;
+}
+
+hal::PanRange SimRobot::Range() const {
+  return {model_.camera.pan_min_rad, model_.camera.pan_max_rad};
+}
+
+Eigen::Isometry3d SimRobot::CameraPose() const {
+  Eigen::Isometry3d T_robot_pan = Eigen::Isometry3d::Identity();
+  T_robot_pan.translation() = Eigen::Vector3d(model_.camera.forward_m, 0.0, model_.camera.height_m);
+  T_robot_pan.linear() = Eigen::AngleAxisd(truth_.pan_rad, Eigen::Vector3d::UnitZ()).matrix();
+  // docs/conventions.md: z_C = x_P, x_C = -y_P, y_C = -z_P (columns: C's axes in P).
+  Eigen::Matrix3d R_pan_camera;
+  R_pan_camera << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d T_pan_camera = Eigen::Isometry3d::Identity();
+  T_pan_camera.linear() = R_pan_camera;
+  return truth_.pose.ToIsometry3() * T_robot_pan * T_pan_camera;
+}
+
+void SimRobot::PlaceRobot(const geometry::Pose2& pose) {
+  physics_.Place(pose);
+  truth_.pose = physics_.Pose();
+  Sample();
+}
+
+hal::Result<hal::Photo> SimRobot::Capture() {
+  return hal::Status(hal::StatusCode::kUnavailable, "camera: the renderer is not built yet");
+}
+
+hal::Result<hal::RangeReading> SimRobot::Measure() {
+  const UltrasonicModel& us = model_.ultrasonic;
+  hal::Status waited = WaitFor(hal::Seconds(us.measure_time_s));
+  if (!waited.ok()) return waited;
+  const geometry::Pose2& pose = truth_.pose;
+  const Eigen::Vector2d origin = pose * us.position_m;
+  std::optional<double> nearest;
+  for (int j = 0; j < us.rays; ++j) {
+    const double offset = us.rays == 1 ? 0.0 : us.cone_rad * (j / (us.rays - 1.0) - 0.5);
+    const auto hit = physics_.CastRay(origin, pose.yaw + us.yaw_rad + offset, us.max_range_m);
+    if (hit && (!nearest || *hit < *nearest)) nearest = hit;
+  }
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double noise = us.noise_sd_m * unit(rng_);
+  const bool missed = uniform(rng_) < us.missed_echo_probability;
+  Sample();
+  hal::RangeReading reading;
+  reading.stamp = now_;
+  if (nearest && !missed) {
+    const double d = *nearest + noise;
+    if (d <= us.max_range_m) reading.distance_m = std::max(us.min_range_m, d);
+  }
+  return reading;
+}
+
+}  // namespace otslam::sim

@@ -1,0 +1,122 @@
+// The simulated robot behind hal::Robot. Time is simulated: it advances only inside the HAL's
+// waits (a timed primitive, a servo move, a photo, a range reading), each of which steps the
+// Box2D physics at its fixed step (ArduPilot SITL style), so a run is as fast as the computer
+// and repeats exactly for the same world, robot model, seed and commands (single-threaded, one
+// seeded generator). What really happened (the true pose, the trajectory, collisions) is kept as
+// ground truth for evaluation code and tests only: the core reaches the robot through the HAL
+// and cannot see it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera_model.h"
+#include "core/geometry/pose2.h"
+#include "hal/robot.h"
+#include "sim/battery.h"
+#include "sim/robot_model.h"
+#include "sim/skid_steer.h"
+#include "sim/world.h"
+
+namespace otslam::sim {
+
+struct SimOptions {
+  geometry::Pose2 start;          // robot frame B in the world frame W
+  double battery_level = -1.0;    // state of charge 0..1; < 0 means the model's nominal level
+  std::uint64_t seed = 1;
+  double trajectory_period_s = 0.1;  // ground-truth samples between events
+  camera::CameraModel camera = camera::ThesisCamera();  // the robot's camera (true intrinsics)
+
+  bool IsValid(std::string* error) const;
+};
+
+struct TrajectorySample {
+  hal::Timestamp time{};
+  geometry::Pose2 pose;  // B in W
+};
+
+struct Collision {
+  hal::Timestamp time{};
+  std::string what;  // "wall 2", "box b1"
+  double speed_mps = 0.0;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // W, metres
+};
+
+struct GroundTruth {
+  World world;
+  geometry::Pose2 pose;  // now
+  double pan_rad = 0.0;  // the servo's true angle
+  double battery_level = 0.0;
+  // At least at the start, at every primitive's end, every photo and range reading, and every
+  // SimOptions::trajectory_period_s in between; times strictly increasing.
+  std::vector<TrajectorySample> trajectory;
+  std::vector<Collision> collisions;
+};
+
+class SimRobot : public hal::Robot,
+                 hal::Clock,
+                 hal::Drive,
+                 hal::PanServo,
+                 hal::Camera,
+                 hal::RangeSensor {
+ public:
+  // Preconditions: model.IsValid(), options.IsValid() (the factory checks both).
+  SimRobot(World world, RobotModel model, SimOptions options);
+  ~SimRobot() override;
+
+  std::string BackendName() const override { return "sim"; }
+  hal::Clock& clock() override { return *this; }
+  hal::Drive& drive() override { return *this; }
+  hal::PanServo& pan() override { return *this; }
+  hal::Camera& camera() override { return *this; }
+  hal::RangeSensor& range() override { return *this; }
+
+  // Evaluation and set-up only (never through the HAL).
+  const GroundTruth& ground_truth() const { return truth_; }
+  const RobotModel& model() const { return model_; }
+  const camera::CameraModel& camera_model() const { return options_.camera; }
+  // The robot's camera (OpenCV frame C) in W at the current pose and pan angle.
+  Eigen::Isometry3d CameraPose() const;
+  // Puts the robot at `pose`, at rest: the thesis's "put the robot back by hand" between
+  // characterisation runs. Recorded in the trajectory.
+  void PlaceRobot(const geometry::Pose2& pose);
+  // Physics steps taken so far.
+  std::int64_t steps() const { return steps_; }
+
+ private:
+  // hal::Clock
+  hal::Timestamp Now() const override { return now_; }
+  hal::Status WaitUntil(hal::Timestamp t) override;
+  // hal::Drive
+  hal::Status Run(hal::Motion motion, hal::Duration duration) override;
+  hal::Status SetWheelDuty(double left, double right) override;
+  hal::Status Stop() override;
+  // hal::PanServo
+  hal::Status SetAngle(double angle_rad) override;
+  double Angle() const override { return truth_.pan_rad; }
+  hal::PanRange Range() const override;
+  // hal::Camera
+  hal::Result<hal::Photo> Capture() override;
+  // hal::RangeSensor
+  hal::Result<hal::RangeReading> Measure() override;
+
+  void StepOnce();
+  void Sample();
+
+  RobotModel model_;
+  SimOptions options_;
+  SkidSteer physics_;
+  Battery battery_;
+  std::mt19937_64 rng_;
+  GroundTruth truth_;
+  hal::Timestamp now_{};
+  hal::Duration step_{};
+  hal::Timestamp next_sample_{};
+  std::int64_t steps_ = 0;
+  int photos_taken_ = 0;
+};
+
+}  // namespace otslam::sim
