@@ -36,8 +36,8 @@ drive:
   primitive_duty: 0.5
   max_duration_s: 2
 camera:
-  height_m: 0.14
-  forward_m: 0.09
+  height_m: 0.13
+  forward_m: 0.06
   pan_min_deg: -90
   pan_max_deg: 90
   pan_speed_deg_s: 300

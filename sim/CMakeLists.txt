@@ -22,9 +22,9 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_motion_tables.csv OTSLAM_MOTIO
 configure_file(motion_tables_data.cc.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc @ONLY)
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc
-               square_room.cc motion_tables.cc motion_experiment.cc
+               square_room.cc motion_tables.cc motion_experiment.cc sim_config.cc
                ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
-            LINK otslam_sim)
+            sim_config_test.cc LINK otslam_sim)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)

@@ -1,5 +1,6 @@
 #include "sim/motion_experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -53,10 +54,25 @@ std::vector<MotionMeasure> SimulateMotionRuns(const RobotModel& model, MotionKin
     const geometry::Pose2 before = robot.ground_truth().pose;
     (void)robot.drive().Run(PrimitiveOf(kind), hal::Seconds(t_s));
     (void)robot.clock().WaitFor(hal::Seconds(options.settle_s));
-    runs.push_back(MeasureFromPoses(kind, before, robot.ground_truth().pose,
-                                    model.back_marker.position_m));
+    runs.push_back(
+        MeasureFromPoses(kind, before, robot.ground_truth().pose, model.back_marker.position_m));
   }
   return runs;
+}
+
+MotionMeasure SimulateRun(const RobotModel& model, MotionKind kind, double t_s,
+                          const RunDeviation& deviation, double settle_s) {
+  SimOptions sim;
+  sim.trajectory_period_s = 1e3;
+  SimRobot robot(MakeSquareRoom({-3, -3}, {3, 3}), model, sim);
+  const SideDirections dir = DirectionsOf(PrimitiveOf(kind));
+  const double duty = model.drive.primitive_duty;
+  (void)robot.drive().SetWheelDuty(dir.left * duty * deviation.left_factor,
+                                   dir.right * duty * deviation.right_factor);
+  (void)robot.clock().WaitFor(hal::Seconds(std::max(0.0, t_s + deviation.duration_offset_s)));
+  (void)robot.drive().Stop();
+  (void)robot.clock().WaitFor(hal::Seconds(settle_s));
+  return MeasureFromPoses(kind, {}, robot.ground_truth().pose, model.back_marker.position_m);
 }
 
 std::vector<MotionRow> SimulateMotionTable(const RobotModel& model, MotionKind kind,

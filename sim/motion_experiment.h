@@ -26,16 +26,26 @@ MotionMeasure MeasureFromPoses(MotionKind kind, const geometry::Pose2& before,
 MotionRow Summarize(double t_s, const std::vector<MotionMeasure>& runs);
 
 struct MotionExperimentOptions {
-  int runs = 10;                  // per duration, as in the thesis
-  std::uint64_t seed = 1;         // each duration gets its own robot seeded seed + row index
-  double battery_level = -1.0;    // < 0: the model's nominal level
-  double settle_s = 0.5;          // wait after the primitive before measuring
+  int runs = 10;                // per duration, as in the thesis
+  std::uint64_t seed = 1;       // each duration gets its own robot seeded seed + row index
+  double battery_level = -1.0;  // < 0: the model's nominal level
+  double settle_s = 0.5;        // wait after the primitive before measuring
 };
 
 // Runs of `kind` for `t_s` on a fresh simulated robot on an open floor (one robot for all the
 // runs, put back between them as the thesis did by hand).
 std::vector<MotionMeasure> SimulateMotionRuns(const RobotModel& model, MotionKind kind, double t_s,
                                               const MotionExperimentOptions& options);
+// One run without the model's random variation but with a chosen deviation from it: the motors
+// run for t_s + duration_offset_s with each side's speed scaled (what a variation draw does).
+struct RunDeviation {
+  double duration_offset_s = 0.0;
+  double left_factor = 1.0;
+  double right_factor = 1.0;
+};
+MotionMeasure SimulateRun(const RobotModel& model, MotionKind kind, double t_s,
+                          const RunDeviation& deviation, double settle_s = 0.5);
+
 // The whole table at the thesis's durations.
 std::vector<MotionRow> SimulateMotionTable(const RobotModel& model, MotionKind kind,
                                            const MotionExperimentOptions& options);

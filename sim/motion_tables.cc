@@ -146,12 +146,15 @@ std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& simu
       continue;
     }
     const BarVerdict v = CheckBar(kind, *m, s);
-    const char* verdict = v.ok() ? "ok" : !v.mean_ok && !v.sd_ok ? "MEAN SD" : !v.mean_ok ? "MEAN" : "SD";
+    const char* verdict = v.ok()                   ? "ok"
+                          : !v.mean_ok && !v.sd_ok ? "MEAN SD"
+                          : !v.mean_ok             ? "MEAN"
+                                                   : "SD";
     if (straight) {
       std::snprintf(line, sizeof line, "    %6.2f %5.2f | %s\n", m->cm_mean, m->cm_sd, verdict);
     } else {
-      std::snprintf(line, sizeof line, "    %7.2f %5.2f %5.2f %5.2f | %s\n", m->deg_mean,
-                    m->deg_sd, m->cm_mean, m->cm_sd, verdict);
+      std::snprintf(line, sizeof line, "    %7.2f %5.2f %5.2f %5.2f | %s\n", m->deg_mean, m->deg_sd,
+                    m->cm_mean, m->cm_sd, verdict);
     }
     out += line;
   }

@@ -127,10 +127,10 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   const auto wheels = Section(root, "wheels", {kWheelNames, kWheelNames + kNumWheels});
   for (int i = 0; i < kNumWheels; ++i) m.wheels[i] = Point(wheels.Required(kWheelNames[i]));
 
-  const auto motor = Section(root, "motor", {"no_load_speed_mps", "stall_force_n",
-                                             "reflected_mass_kg", "gear_friction_n",
-                                             "release_brake", "driver_drop_v",
-                                             "stall_current_a"});
+  const auto motor =
+      Section(root, "motor",
+              {"no_load_speed_mps", "stall_force_n", "reflected_mass_kg", "gear_friction_n",
+               "release_brake", "driver_drop_v", "stall_current_a"});
   m.motor.no_load_speed_mps = motor.Required("no_load_speed_mps").PositiveNumber();
   m.motor.stall_force_n = motor.Required("stall_force_n").PositiveNumber();
   m.motor.reflected_mass_kg = motor.Required("reflected_mass_kg").PositiveNumber();
@@ -149,8 +149,9 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   m.variation.duration_sd_s = variation.Required("duration_sd_s").Number(0.0, 0.2);
   m.variation.side_speed_sd = variation.Required("side_speed_sd").Number(0.0, 0.49);
 
-  const auto battery = Section(root, "battery", {"full_v", "empty_v", "nominal_level",
-                                                 "low_level", "capacity_ah", "idle_current_a"});
+  const auto battery =
+      Section(root, "battery",
+              {"full_v", "empty_v", "nominal_level", "low_level", "capacity_ah", "idle_current_a"});
   m.battery.full_v = battery.Required("full_v").PositiveNumber();
   m.battery.empty_v = battery.Required("empty_v").PositiveNumber();
   m.battery.nominal_level = battery.Required("nominal_level").Number(0.0, 1.0);
@@ -162,8 +163,8 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   m.drive.primitive_duty = drive.Required("primitive_duty").Number(0.01, 1.0);
   m.drive.max_duration_s = drive.Required("max_duration_s").PositiveNumber();
 
-  const auto camera =
-      Section(root, "camera", {"height_m", "forward_m", "pan_min_deg", "pan_max_deg",
+  const auto camera = Section(root, "camera",
+                              {"height_m", "forward_m", "pan_min_deg", "pan_max_deg",
                                "pan_speed_deg_s", "pan_settle_s", "photo_time_s"});
   m.camera.height_m = camera.Required("height_m").PositiveNumber();
   m.camera.forward_m = camera.Required("forward_m").Number();
@@ -173,10 +174,10 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   m.camera.pan_settle_s = camera.Required("pan_settle_s").NonNegativeNumber();
   m.camera.photo_time_s = camera.Required("photo_time_s").NonNegativeNumber();
 
-  const auto us = Section(root, "ultrasonic",
-                          {"position_m", "yaw_deg", "cone_deg", "rays", "min_range_m",
-                           "max_range_m", "noise_sd_m", "missed_echo_probability",
-                           "measure_time_s"});
+  const auto us =
+      Section(root, "ultrasonic",
+              {"position_m", "yaw_deg", "cone_deg", "rays", "min_range_m", "max_range_m",
+               "noise_sd_m", "missed_echo_probability", "measure_time_s"});
   m.ultrasonic.position_m = Point(us.Required("position_m"));
   m.ultrasonic.yaw_rad = us.Required("yaw_deg").Number(-180.0, 180.0) * kDeg;
   m.ultrasonic.cone_rad = us.Required("cone_deg").Number(0.0, 179.0) * kDeg;
@@ -213,9 +214,7 @@ std::string RobotModelToYaml(const RobotModel& m, const std::string& header) {
   o << std::setprecision(6);
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) o << "# " << line << "\n";
-  auto point = [&o](const Eigen::Vector2d& p) {
-    o << "[" << p.x() << ", " << p.y() << "]";
-  };
+  auto point = [&o](const Eigen::Vector2d& p) { o << "[" << p.x() << ", " << p.y() << "]"; };
   o << "name: " << m.name << "\n";
   o << "chassis:\n"
     << "  length_m: " << m.chassis.length_m << "\n"

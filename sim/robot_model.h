@@ -34,8 +34,8 @@ struct MotorModel {
   // A released side (duty 0: stop, and the idle side of an arc turn) brakes by this fraction of
   // the shorted motor's back-EMF (0 coasts, 1 is a full electrical brake).
   double release_brake = 0.5;
-  double driver_drop_v = 3.0;      // lost in the motor driver: speed scales with V - drop
-  double stall_current_a = 1.5;    // one side's current at stall, full duty (battery drain)
+  double driver_drop_v = 3.0;    // lost in the motor driver: speed scales with V - drop
+  double stall_current_a = 1.5;  // one side's current at stall, full duty (battery drain)
 };
 
 // Coulomb friction at each contact, with the slip direction smoothed below slip_smoothing_mps
@@ -102,8 +102,8 @@ struct RobotModel {
   std::string name = "robot";
   ChassisModel chassis;
   std::array<Eigen::Vector2d, kNumWheels> wheels = {
-      Eigen::Vector2d(0.065, 0.072), Eigen::Vector2d(-0.065, 0.072),
-      Eigen::Vector2d(0.065, -0.072), Eigen::Vector2d(-0.065, -0.072)};
+      Eigen::Vector2d(0.065, 0.072), Eigen::Vector2d(-0.065, 0.072), Eigen::Vector2d(0.065, -0.072),
+      Eigen::Vector2d(-0.065, -0.072)};
   MotorModel motor;
   FrictionModel friction;
   VariationModel variation;

@@ -96,7 +96,8 @@ TEST(RobotModel, MissingFileAndMissingFieldsAreNamed) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.yaml"));
     EXPECT_THAT(e.what(), HasSubstr("cannot open"));
   }
-  const std::string text = std::regex_replace(DefaultText(), std::regex("  stall_force_n: .*\n"), "");
+  const std::string text =
+      std::regex_replace(DefaultText(), std::regex("  stall_force_n: .*\n"), "");
   try {
     ParseRobotModel(text, "short.yaml");
     FAIL();

@@ -18,8 +18,8 @@ struct SimConfig {
   std::filesystem::path scenario;  // the file it came from
   std::filesystem::path world;     // resolved against the scenario's folder
   std::filesystem::path robot;
-  std::filesystem::path camera;  // OpenCV calibration YAML; empty: the thesis's camera
-  geometry::Pose2 start;         // the file says {x, y, yaw_deg}: metres, metres, degrees
+  std::filesystem::path camera;     // OpenCV calibration YAML; empty: the thesis's camera
+  geometry::Pose2 start;            // the file says {x, y, yaw_deg}: metres, metres, degrees
   std::string battery = "nominal";  // full, nominal, low or a state of charge 0..1
   std::uint64_t seed = 1;
 };

@@ -5,14 +5,6 @@
 #include <cmath>
 
 namespace otslam::sim {
-namespace {
-
-// Per-side directions of the timed primitives (Table 3.1; the vendor's motor bytes).
-struct SideDirections {
-  double left;
-  double right;
-};
-
 SideDirections DirectionsOf(hal::Motion motion) {
   switch (motion) {
     case hal::Motion::kTurnLeft:
@@ -33,8 +25,6 @@ SideDirections DirectionsOf(hal::Motion motion) {
   return {0.0, 0.0};
 }
 
-}  // namespace
-
 bool SimOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& why) {
     if (error) *error = why;
@@ -54,9 +44,9 @@ SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
     : model_(std::move(model)),
       options_(std::move(options)),
       physics_(world, model_, options_.start),
-      battery_(model_.battery, model_.motor.driver_drop_v,
-               options_.battery_level < 0.0 ? model_.battery.nominal_level
-                                            : options_.battery_level),
+      battery_(
+          model_.battery, model_.motor.driver_drop_v,
+          options_.battery_level < 0.0 ? model_.battery.nominal_level : options_.battery_level),
       rng_(options_.seed),
       step_(hal::Seconds(model_.physics_step_s)) {
   assert(model_.IsValid(nullptr));
@@ -137,8 +127,7 @@ hal::Status SimRobot::SetAngle(double angle_rad) {
   if (!(angle_rad >= mount.pan_min_rad && angle_rad <= mount.pan_max_rad)) {
     return {hal::StatusCode::kInvalidArgument,
             "pan: " + std::to_string(angle_rad) + " rad is outside the servo's range [" +
-                std::to_string(mount.pan_min_rad) + ", " + std::to_string(mount.pan_max_rad) +
-                "]"};
+                std::to_string(mount.pan_min_rad) + ", " + std::to_string(mount.pan_max_rad) + "]"};
   }
   const double travel = std::abs(angle_rad - truth_.pan_rad);
   hal::Status status =

@@ -23,11 +23,19 @@
 
 namespace otslam::sim {
 
+// Each side's direction in a timed primitive (Table 3.1, the vendor's motor bytes): +1
+// forward, -1 backward, 0 released.
+struct SideDirections {
+  double left = 0.0;
+  double right = 0.0;
+};
+SideDirections DirectionsOf(hal::Motion motion);
+
 struct SimOptions {
-  geometry::Pose2 start;          // robot frame B in the world frame W
-  double battery_level = -1.0;    // state of charge 0..1; < 0 means the model's nominal level
+  geometry::Pose2 start;        // robot frame B in the world frame W
+  double battery_level = -1.0;  // state of charge 0..1; < 0 means the model's nominal level
   std::uint64_t seed = 1;
-  double trajectory_period_s = 0.1;  // ground-truth samples between events
+  double trajectory_period_s = 0.1;                     // ground-truth samples between events
   camera::CameraModel camera = camera::ThesisCamera();  // the robot's camera (true intrinsics)
 
   bool IsValid(std::string* error) const;

@@ -42,8 +42,8 @@ class SkidSteer::ContactListener : public b2ContactListener {
     if (a->GetBody() != chassis_) return;
     b2WorldManifold manifold;
     contact->GetWorldManifold(&manifold);
-    const b2Vec2 point = contact->GetManifold()->pointCount > 0 ? manifold.points[0]
-                                                                : chassis_->GetPosition();
+    const b2Vec2 point =
+        contact->GetManifold()->pointCount > 0 ? manifold.points[0] : chassis_->GetPosition();
     const b2Vec2 v = chassis_->GetLinearVelocityFromWorldPoint(point);
     Touch touch;
     touch.what = (*names_)[b->GetUserData().pointer - 1];
@@ -179,9 +179,9 @@ void SkidSteer::Step(double motor_factor) {
       // DC motor: force falls linearly with speed (back-EMF); a released side brakes by a
       // fraction of the shorted motor's back-EMF.
       const double emf = side_speed_mps_[side] / motor.no_load_speed_mps;
-      const double drive =
-          duty_[side] != 0.0 ? motor.stall_force_n * (duty_[side] * motor_factor - emf)
-                             : -motor.release_brake * motor.stall_force_n * emf;
+      const double drive = duty_[side] != 0.0
+                               ? motor.stall_force_n * (duty_[side] * motor_factor - emf)
+                               : -motor.release_brake * motor.stall_force_n * emf;
       // Torque is proportional to current; under PWM the battery supplies the duty's share.
       current += motor.stall_current_a * std::abs(drive / motor.stall_force_n * duty_[side]);
       side_speed_mps_[side] = GearStep(side_speed_mps_[side], drive + reaction[side],
@@ -195,8 +195,7 @@ void SkidSteer::Step(double motor_factor) {
 
   chassis_->SetLinearVelocity(b2Vec2(static_cast<float>(vx * kU), static_cast<float>(vy * kU)));
   chassis_->SetAngularVelocity(static_cast<float>(w));
-  world_->Step(static_cast<float>(model_.physics_step_s), kVelocityIterations,
-               kPositionIterations);
+  world_->Step(static_cast<float>(model_.physics_step_s), kVelocityIterations, kPositionIterations);
 }
 
 geometry::Pose2 SkidSteer::Pose() const {
@@ -220,8 +219,7 @@ std::optional<double> SkidSteer::CastRay(const Eigen::Vector2d& from, double yaw
   class Closest : public b2RayCastCallback {
    public:
     explicit Closest(const b2Body* skip) : skip_(skip) {}
-    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&,
-                        float fraction) override {
+    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
       if (fixture->GetBody() == skip_) return -1.0f;  // ignore, continue
       best = std::min(best, fraction);
       return fraction;  // clip the ray here and keep looking for closer hits

@@ -28,8 +28,8 @@ inline constexpr double kBox2dUnitsPerMetre = 10.0;
 
 // The chassis touched something static.
 struct Touch {
-  std::string what;                              // "wall 3" (edge from polygon[3]), "box b1"
-  double speed_mps = 0.0;                        // approach speed along the contact normal
+  std::string what;                                 // "wall 3" (edge from polygon[3]), "box b1"
+  double speed_mps = 0.0;                           // approach speed along the contact normal
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // world frame, metres
 };
 
@@ -69,8 +69,8 @@ class SkidSteer {
   std::unique_ptr<b2World> world_;
   std::unique_ptr<ContactListener> listener_;
   b2Body* chassis_ = nullptr;
-  std::vector<std::string> fixture_names_;  // fixture user data is 1 + an index here
-  std::array<double, 2> duty_{0.0, 0.0};          // left, right
+  std::vector<std::string> fixture_names_;          // fixture user data is 1 + an index here
+  std::array<double, 2> duty_{0.0, 0.0};            // left, right
   std::array<double, 2> side_speed_mps_{0.0, 0.0};  // wheel surface speed per side
   double motor_current_a_ = 0.0;
   int substeps_ = 1;

@@ -13,8 +13,7 @@ namespace {
 RobotModel DefaultModel() { return LoadRobotModel(OTSLAM_SOURCE_DIR "/robots/k0073.yaml"); }
 
 // Steps the physics for `seconds` at the given duties, then lets it settle for 1 s braked.
-void Drive(SkidSteer& physics, const RobotModel& model, double left, double right,
-           double seconds) {
+void Drive(SkidSteer& physics, const RobotModel& model, double left, double right, double seconds) {
   physics.SetDuty(left, right);
   for (int i = 0; i < std::lround(seconds / model.physics_step_s); ++i) physics.Step(1.0);
   physics.SetDuty(0.0, 0.0);

@@ -21,6 +21,10 @@ target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)
 otslam_warnings(otslam)
 # Simulator.
+if(TARGET otslam_sim)
+  target_link_libraries(otslam PRIVATE otslam_sim)
+  target_compile_definitions(otslam PRIVATE OTSLAM_HAVE_SIM=1)
+endif()
 
 # Raspberry Pi and remote backends.
 

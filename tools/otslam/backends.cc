@@ -1,16 +1,22 @@
 // The one place that knows which backends exist; the core only sees hal::Robot.
 #include "tools/otslam/commands.h"
+// Simulator.
+#ifdef OTSLAM_HAVE_SIM
+#include "sim/sim_config.h"
+#endif
 
 namespace otslam::cli {
 
-void RegisterBackends(hal::BackendRegistry& registry) {
+void RegisterBackends([[maybe_unused]] hal::BackendRegistry& registry) {
   // Simulator.
+#ifdef OTSLAM_HAVE_SIM
+  registry.Register("sim", "simulated K0073 (Box2D, OSMesa); config: a scenario file",
+                    sim::OpenSimBackend);
+#endif
 
   // Raspberry Pi.
 
   // Remote robot.
-
-  (void)registry;
 }
 
 }  // namespace otslam::cli
