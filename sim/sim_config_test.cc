@@ -71,6 +71,12 @@ TEST(SimConfig, TheBackendOpensTheScenarioAndTheSeedOverrides) {
   EXPECT_EQ(registry.Open("sim", {}).status().code(), hal::StatusCode::kInvalidArgument);
 }
 
+TEST(SimConfig, TheCharacterizationScenarioOpens) {
+  auto robot = OpenSimRobot(LoadSimConfig(OTSLAM_SOURCE_DIR "/scenarios/characterize.yaml"));
+  EXPECT_EQ(robot->ground_truth().world.name, "open-floor");
+  EXPECT_TRUE(robot->ground_truth().world.IsInsideWalls({0.0, 0.0}));
+}
+
 TEST(SimConfig, BadScenariosNameTheField) {
   EXPECT_THAT(ErrorOf(WriteScenario("typo.yaml", kGood + "  sede: 3\n")),
               HasSubstr("field 'sim.sede': unknown key"));
