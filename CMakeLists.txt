@@ -36,6 +36,7 @@ endif()
 
 add_subdirectory(hal)
 add_subdirectory(core)
+add_subdirectory(hal/pi)
 if(OTSLAM_BUILD_SIM)
   add_subdirectory(sim)
 endif()

@@ -27,4 +27,5 @@ if(TARGET otslam_sim)
 endif()
 
 # Raspberry Pi and remote backends.
+target_link_libraries(otslam PRIVATE otslam_pi)
 

@@ -1,4 +1,5 @@
 // The one place that knows which backends exist; the core only sees hal::Robot.
+#include "hal/pi/pi_robot.h"
 #include "tools/otslam/commands.h"
 // Simulator.
 #ifdef OTSLAM_HAVE_SIM
@@ -15,6 +16,9 @@ void RegisterBackends([[maybe_unused]] hal::BackendRegistry& registry) {
 #endif
 
   // Raspberry Pi.
+  registry.Register("pi",
+                    "the real K0073 on this Raspberry Pi (libgpiod, libcamera); --config: pin file",
+                    pi::OpenPiRobot);
 
   // Remote robot.
 }
