@@ -1,0 +1,131 @@
+#include "core/explore/explore_options.h"
+
+#include <cmath>
+
+namespace otslam::explore {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+bool Check(bool ok, const char* what, std::string* error) {
+  if (!ok) *error = what;
+  return ok;
+}
+
+MotionTable ReadTable(const io::YamlField& field, double unit) {
+  MotionTable table;
+  for (const io::YamlField& row : field.Elements()) {
+    const std::vector<double> pair = row.Numbers(2);
+    table.rows.push_back({pair[0], pair[1] * unit});
+  }
+  std::string why;
+  if (!table.IsValid(&why)) field.Fail(why);
+  return table;
+}
+
+double DegreesOr(const io::YamlField& f, const std::string& key, double fallback_rad) {
+  return f.NumberOr(key, fallback_rad / kDeg) * kDeg;
+}
+
+}  // namespace
+
+bool ExploreOptions::IsValid(std::string* error) const {
+  std::string why;
+  if (!advance_table.IsValid(&why) || !turn_table.IsValid(&why)) {
+    *error = "motion table: " + why;
+    return false;
+  }
+  return Check(camera_mount.height_m > 0.0, "camera_mount.height_m must be positive", error) &&
+         Check(reference.tie_rad >= 0.0, "reference.tie_deg must not be negative", error) &&
+         Check(orientation_deadband_rad > 0.0 && orientation_turn_s > 0.0,
+               "orientation_adjust needs a positive dead band and turn time", error) &&
+         Check(lateral_clearance_m >= 0.0 && lateral_turn_s > 0.0 && lateral_advance_s > 0.0,
+               "lateral_adjust needs a clearance and positive times", error) &&
+         Check(evasion_distance_m > 0.0 && evasion_arc_s > 0.0 && evasion_arcs >= 1,
+               "evasion needs a positive distance, arc time and at least one arc", error) &&
+         Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
+               "evasion.look_pan_deg must be within [-90, 90]", error) &&
+         Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
+         Check(advance_max_s > 0.0 && advance_blind_s > 0.0, "advance needs positive step times",
+               error) &&
+         Check(match_gate_m > 0.0 && origin_gate_m > 0.0, "localise gates must be positive",
+               error) &&
+         Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0,
+               "end needs loop_evasions >= 1, max_photos >= 1 and max_seconds > 0", error);
+}
+
+ExploreOptions LoadExploreOptions(const io::YamlField& config) {
+  ExploreOptions o;
+  config.ExpectOnlyKeys({"camera_mount", "reference", "orientation_adjust", "lateral_adjust",
+                         "evasion", "ultrasonic", "advance", "turn", "localise", "end"});
+  if (auto f = config.Optional("camera_mount")) {
+    f->ExpectOnlyKeys({"forward_m", "left_m", "height_m", "pan_axis_forward_m", "tilt_deg"});
+    localise::CameraMount& m = o.camera_mount;
+    m.forward_m = f->NumberOr("forward_m", m.forward_m);
+    m.left_m = f->NumberOr("left_m", m.left_m);
+    m.height_m = f->PositiveNumberOr("height_m", m.height_m);
+    m.pan_axis_forward_m = f->NumberOr("pan_axis_forward_m", m.pan_axis_forward_m);
+    m.tilt_rad = DegreesOr(*f, "tilt_deg", m.tilt_rad);
+  }
+  if (auto f = config.Optional("reference")) {
+    f->ExpectOnlyKeys({"wall_marker_id", "tie_deg"});
+    if (auto id = f->Optional("wall_marker_id")) o.reference.wall_marker_id = id->Integer(1, 4);
+    o.reference.tie_rad = DegreesOr(*f, "tie_deg", o.reference.tie_rad);
+  }
+  if (auto f = config.Optional("orientation_adjust")) {
+    f->ExpectOnlyKeys({"deadband_deg", "turn_s"});
+    o.orientation_deadband_rad = DegreesOr(*f, "deadband_deg", o.orientation_deadband_rad);
+    o.orientation_turn_s = f->PositiveNumberOr("turn_s", o.orientation_turn_s);
+  }
+  if (auto f = config.Optional("lateral_adjust")) {
+    f->ExpectOnlyKeys({"clearance_m", "robot_half_width_m", "turn_s", "advance_s"});
+    o.lateral_clearance_m = f->NonNegativeNumberOr("clearance_m", o.lateral_clearance_m);
+    o.robot_half_width_m = f->PositiveNumberOr("robot_half_width_m", o.robot_half_width_m);
+    o.lateral_turn_s = f->PositiveNumberOr("turn_s", o.lateral_turn_s);
+    o.lateral_advance_s = f->PositiveNumberOr("advance_s", o.lateral_advance_s);
+  }
+  if (auto f = config.Optional("evasion")) {
+    f->ExpectOnlyKeys(
+        {"distance_m", "arc_s", "arcs", "forward_m", "left_m", "turn_deg", "look_pan_deg"});
+    o.evasion_distance_m = f->PositiveNumberOr("distance_m", o.evasion_distance_m);
+    o.evasion_arc_s = f->PositiveNumberOr("arc_s", o.evasion_arc_s);
+    if (auto arcs = f->Optional("arcs")) o.evasion_arcs = arcs->Integer(1, 10);
+    o.evasion_forward_m = f->NumberOr("forward_m", o.evasion_forward_m);
+    o.evasion_left_m = f->NumberOr("left_m", o.evasion_left_m);
+    o.evasion_turn_rad = DegreesOr(*f, "turn_deg", o.evasion_turn_rad);
+    if (auto look = f->Optional("look_pan_deg"))
+      o.evasion_look_pan_rad = look->Number(-90, 90) * kDeg;
+  }
+  if (auto f = config.Optional("ultrasonic")) {
+    f->ExpectOnlyKeys({"threshold_m", "before_every_advance"});
+    o.ultrasonic_threshold_m = f->PositiveNumberOr("threshold_m", o.ultrasonic_threshold_m);
+    o.ultrasonic_before_every_advance =
+        f->BoolOr("before_every_advance", o.ultrasonic_before_every_advance);
+  }
+  if (auto f = config.Optional("advance")) {
+    f->ExpectOnlyKeys({"max_s", "blind_s", "table_m"});
+    o.advance_max_s = f->PositiveNumberOr("max_s", o.advance_max_s);
+    o.advance_blind_s = f->PositiveNumberOr("blind_s", o.advance_blind_s);
+    if (auto t = f->Optional("table_m")) o.advance_table = ReadTable(*t, 1.0);
+  }
+  if (auto f = config.Optional("turn")) {
+    f->ExpectOnlyKeys({"table_deg"});
+    if (auto t = f->Optional("table_deg")) o.turn_table = ReadTable(*t, kDeg);
+  }
+  if (auto f = config.Optional("localise")) {
+    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m"});
+    o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
+    o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
+  }
+  if (auto f = config.Optional("end")) {
+    f->ExpectOnlyKeys({"loop_evasions", "max_photos", "max_seconds"});
+    if (auto n = f->Optional("loop_evasions")) o.loop_evasions = n->Integer(1, 100);
+    if (auto n = f->Optional("max_photos")) o.max_photos = n->Integer(1, 100000);
+    o.max_seconds = f->PositiveNumberOr("max_seconds", o.max_seconds);
+  }
+  std::string why;
+  if (!o.IsValid(&why)) config.Fail(why);
+  return o;
+}
+
+}  // namespace otslam::explore

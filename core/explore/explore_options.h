@@ -1,0 +1,72 @@
+// Every threshold and motion time of the exploration (digest sections 6 and 9), with the
+// thesis's values as defaults. A mission config file overrides any of them; see
+// scenarios/explore-thesis.yaml for the full list with units and sources.
+#pragma once
+
+#include <string>
+
+#include "core/explore/motion_table.h"
+#include "core/io/yaml_fields.h"
+#include "core/localise/localise.h"
+
+namespace otslam::explore {
+
+struct ExploreOptions {
+  localise::CameraMount camera_mount;
+  localise::ReferenceOptions reference;
+
+  // Orientation adjust (section 3.7.4): bang-bang, a short turn in place when the reference
+  // marker's facing error exceeds the dead band.
+  double orientation_deadband_rad = 6.0 * M_PI / 180.0;
+  double orientation_turn_s = 0.1;
+
+  // Lateral adjust (section 3.7.5): keep this clearance from markers beside the path ahead by
+  // turning away, advancing and turning back.
+  double lateral_clearance_m = 0.10;
+  double robot_half_width_m = 0.08;  // markers within it are ahead (evasion), not beside
+  double lateral_turn_s = 0.3;
+  double lateral_advance_s = 0.3;
+
+  // Evasion (section 3.7.3): when the reference marker (or an obstacle marker ahead) is nearer
+  // than this, turn left by arcs; G predicts the camera's displacement.
+  double evasion_distance_m = 0.35;
+  double evasion_arc_s = 0.5;
+  int evasion_arcs = 2;
+  double evasion_forward_m = 0.07071;  // the thesis's G, converted (localise::ThesisEvasionG)
+  double evasion_left_m = 0.17071;
+  double evasion_turn_rad = M_PI / 2.0;
+  // Before turning, pan the camera toward where the robot will face and photograph it, so the
+  // first photo after the turn shares markers with one taken before it (section 3.7.6). Zero
+  // disables the look.
+  double evasion_look_pan_rad = M_PI / 2.0;
+
+  // Ultrasonic check (section 3.5.3, state C_c; section 9).
+  double ultrasonic_threshold_m = 0.30;
+  bool ultrasonic_before_every_advance = true;
+
+  // Advance (section 4.2.1): the longest tabulated step that stops short of the evasion
+  // distance, at most `advance_max_s`; `advance_blind_s` when no wall marker is in view.
+  MotionTable advance_table = ThesisAdvanceTable();
+  MotionTable turn_table = ThesisTurnTable();
+  double advance_max_s = 0.5;
+  double advance_blind_s = 0.3;
+
+  // Localisation: how far a detection's predicted global position may lie from the marker it
+  // is matched with in the previous photo (chaining) or from the origin.
+  double match_gate_m = 0.15;
+  double origin_gate_m = 0.25;
+
+  // End condition: the loop is closed when the origin is seen again after this many evasions;
+  // or a budget is spent.
+  int loop_evasions = 4;
+  int max_photos = 300;
+  double max_seconds = 900.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+// Reads the keys present in `config` over the defaults (unknown keys are an error). Throws
+// io::InputError naming the file, line and field, also when the result is not IsValid.
+ExploreOptions LoadExploreOptions(const io::YamlField& config);
+
+}  // namespace otslam::explore

@@ -1,0 +1,61 @@
+#include "core/explore/explore_options.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace otslam::explore {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    LoadExploreOptions(io::YamlField::LoadString(yaml, "explore.yaml"));
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ExploreOptions, DefaultsAreTheThesisValues) {
+  const ExploreOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_NEAR(o.orientation_deadband_rad, 6.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(o.orientation_turn_s, 0.1);
+  EXPECT_EQ(o.lateral_clearance_m, 0.10);
+  EXPECT_EQ(o.evasion_distance_m, 0.35);
+  EXPECT_EQ(o.evasion_arc_s, 0.5);
+  EXPECT_EQ(o.evasion_arcs, 2);
+  EXPECT_EQ(o.ultrasonic_threshold_m, 0.30);
+}
+
+TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
+  const ExploreOptions o =
+      LoadExploreOptions(io::YamlField::LoadString("orientation_adjust: {deadband_deg: 4}\n"
+                                                   "evasion: {distance_m: 0.4, look_pan_deg: 0}\n"
+                                                   "advance: {table_m: [[0.2, 0.1], [0.4, 0.2]]}\n"
+                                                   "end: {loop_evasions: 5}\n",
+                                                   "explore.yaml"));
+  EXPECT_NEAR(o.orientation_deadband_rad, 4.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(o.orientation_turn_s, 0.1);
+  EXPECT_EQ(o.evasion_distance_m, 0.4);
+  EXPECT_EQ(o.evasion_look_pan_rad, 0.0);
+  ASSERT_EQ(o.advance_table.rows.size(), 2u);
+  EXPECT_EQ(o.advance_table.rows[1].amount, 0.2);
+  EXPECT_EQ(o.loop_evasions, 5);
+}
+
+TEST(ExploreOptions, BadFilesNameTheField) {
+  EXPECT_THAT(ErrorOf("evasion: {distnce_m: 0.4}\n"), HasSubstr("distnce_m"));
+  EXPECT_THAT(ErrorOf("evasion:\n  distance_m: -1\n"), HasSubstr("evasion.distance_m"));
+  EXPECT_THAT(ErrorOf("advance: {table_m: [[0.1, 0.2], [0.2, 0.1]]}\n"),
+              HasSubstr("advance.table_m"));
+  EXPECT_THAT(ErrorOf("evasion: {look_pan_deg: 120}\n"), HasSubstr("look_pan_deg"));
+  EXPECT_THAT(ErrorOf("end: {loop_evasions: 0}\n"), HasSubstr("end.loop_evasions"));
+}
+
+}  // namespace
+}  // namespace otslam::explore

@@ -1,0 +1,437 @@
+#include "core/explore/explorer.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "core/util/log.h"
+
+namespace otslam::explore {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// Markers this much nearer than the reference are not on the wall ahead.
+constexpr double kSameWallDepthM = 0.15;
+
+}  // namespace
+
+const char* PoseSourceName(PoseSource source) {
+  switch (source) {
+    case PoseSource::kNone:
+      return "none";
+    case PoseSource::kOrigin:
+      return "origin";
+    case PoseSource::kChained:
+      return "chained";
+    case PoseSource::kSameStop:
+      return "same-stop";
+    case PoseSource::kPredicted:
+      return "predicted";
+  }
+  return "?";
+}
+
+Explorer::Explorer(hal::Robot& robot, Detector detect, PhotoSink sink, ExploreOptions options)
+    : robot_(robot), detect_(std::move(detect)), sink_(std::move(sink)), options_(options) {
+  std::string why;
+  assert(options_.IsValid(&why) && "explore options must be valid");
+  (void)why;
+}
+
+ExploreSummary Explorer::Run() {
+  State state = State::kIn;
+  while (state != State::kFin) {
+    Facts facts;
+    bool ok = true;
+    switch (state) {
+      case State::kIn:
+        ok = CheckRobot(facts);
+        break;
+      case State::kA:
+        if (auto reason = EndReason()) {
+          facts.finished = true;
+          error_ = *reason;
+        } else {
+          ok = TakePhoto(facts);
+        }
+        break;
+      case State::kB:
+        break;  // the detections came with the photo (the thesis received them here)
+      case State::kC:
+        ok = CheckRange(facts);
+        break;
+      case State::kD:
+        PickReference();
+        break;
+      case State::kE:
+        CheckOrientation(facts);
+        break;
+      case State::kF:
+        CheckLateral(facts);
+        break;
+      case State::kG:
+        Localise(photo_);
+        break;
+      case State::kH:
+        UpdateMap();
+        break;
+      case State::kI:
+        ok = LateralAdjust();
+        break;
+      case State::kJ:
+        ok = OrientationAdjust();
+        break;
+      case State::kK:
+        ok = CheckAhead(facts);
+        break;
+      case State::kL:
+        ok = Advance();
+        break;
+      case State::kM:
+        ok = Evade();
+        break;
+      case State::kFin:
+        break;
+    }
+    facts.hal_error = !ok;
+    const State next = Next(state, facts);
+    LOG_DEBUG("explore: " << StateName(state) << " (" << StateDescription(state) << ") -> "
+                          << StateName(next));
+    if (observer_) observer_(state, next);
+    state = next;
+  }
+  if (!photo_emitted_ && photos_ > 0) Emit(photo_);
+  // Leave the robot still and looking ahead, whatever ended the run.
+  hal::Status stop = robot_.drive().Stop();
+  if (!stop.ok()) LOG_ERROR("explore: C_fin: stopping the motors failed: " << stop.ToString());
+  ExploreSummary summary;
+  summary.completed = loop_closed_;
+  summary.end_reason = error_;
+  summary.photos = photos_;
+  summary.evasions = evasions_;
+  summary.seconds = hal::ToSeconds(robot_.clock().Now());
+  summary.T_map_origin = T_map_origin_;
+  LOG_INFO("explore: C_fin: " << summary.end_reason << " (" << photos_ << " photos, " << evasions_
+                              << " evasions, " << summary.seconds << " s)");
+  return summary;
+}
+
+bool Explorer::Fail(const std::string& what, const hal::Status& status) {
+  error_ = "HAL error during " + what + ": " + status.ToString();
+  LOG_ERROR("explore: " << error_ << "; stopping the motors");
+  (void)robot_.drive().Stop();
+  return false;
+}
+
+std::optional<std::string> Explorer::EndReason() const {
+  if (loop_closed_) {
+    return "loop closed: the origin was seen again after " + std::to_string(evasions_) +
+           " evasions";
+  }
+  if (photos_ >= options_.max_photos) {
+    return "budget spent: " + std::to_string(photos_) + " photos";
+  }
+  if (hal::ToSeconds(robot_.clock().Now()) >= options_.max_seconds) {
+    return "budget spent: " + std::to_string(options_.max_seconds) + " s of robot time";
+  }
+  return std::nullopt;
+}
+
+bool Explorer::CheckRobot(Facts& facts) {
+  // C_in: the thesis checked its connections to both servers; here every device answers once.
+  hal::Status pan = robot_.pan().SetAngle(0.0);
+  if (!pan.ok()) return Fail("C_in (camera pan)", pan);
+  hal::Result<hal::RangeReading> range = robot_.range().Measure();
+  if (!range.ok()) return Fail("C_in (ultrasonic)", range.status());
+  facts.robot_ready = true;
+  return true;
+}
+
+bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
+  hal::Result<hal::Photo> shot = robot_.camera().Capture();
+  if (!shot.ok()) return Fail(std::string(StateName(state)) + " (camera)", shot.status());
+  photo = PhotoRecord{};
+  photo.number = next_photo_number_++;
+  photo.stamp_s = hal::ToSeconds(shot->stamp);
+  photo.pan_rad = pan_rad;
+  photo.state = state;
+  photo.evasions = evasions_;
+  photo.detections = detect_(shot->image);
+  ++photos_;
+  LOG_INFO("explore: " << StateName(state) << ": photo " << photo.number << ", "
+                       << photo.detections.size() << " markers, pan " << std::lround(pan_rad * kDeg)
+                       << " deg");
+  return true;
+}
+
+bool Explorer::TakePhoto(Facts& facts) {
+  if (photos_ > 0 && !photo_emitted_) Emit(photo_);
+  if (!Capture(State::kA, robot_.pan().Angle(), photo_)) return false;
+  photo_emitted_ = false;
+  range_m_.reset();
+  facts.markers_in_photo = !photo_.detections.empty();
+  return true;
+}
+
+void Explorer::Emit(const PhotoRecord& photo) {
+  if (&photo == &photo_) photo_emitted_ = true;
+  sink_(photo);
+}
+
+bool Explorer::CheckRange(Facts& facts) {
+  hal::Result<hal::RangeReading> reading = robot_.range().Measure();
+  if (!reading.ok()) return Fail("ultrasonic check", reading.status());
+  range_m_ = reading->distance_m;
+  facts.range_too_close = range_m_ && *range_m_ < options_.ultrasonic_threshold_m;
+  if (facts.range_too_close) LOG_INFO("explore: ultrasonic " << *range_m_ << " m: too close");
+  return true;
+}
+
+void Explorer::PickReference() {
+  photo_.reference = localise::SelectReference(photo_.detections, options_.reference);
+}
+
+Eigen::Vector3d Explorer::InBase(const markers::MarkerDetection& detection) const {
+  return localise::BaseFromCamera(options_.camera_mount, photo_.pan_rad) *
+         detection.T_camera_marker.translation();
+}
+
+void Explorer::CheckOrientation(Facts& facts) {
+  if (!photo_.reference || photo_.pan_rad != 0.0) return;
+  const double error = localise::FacingError(photo_.detections[*photo_.reference].T_camera_marker);
+  if (std::abs(error) <= options_.orientation_deadband_rad) return;
+  facts.orientation_adjust = true;
+  orientation_turn_sign_ = error > 0.0 ? -1 : +1;  // positive error: turn right
+  LOG_INFO("explore: C_e: reference turned by " << error * kDeg << " deg: adjust");
+}
+
+void Explorer::CheckLateral(Facts& facts) {
+  if (photo_.pan_rad != 0.0) return;
+  // The nearest marker on each side of the path (thesis: by d = sqrt(t_x^2 + t_z^2)), leaving
+  // out the reference and the wall it is on.
+  std::optional<double> reference_depth;
+  if (photo_.reference) reference_depth = InBase(photo_.detections[*photo_.reference]).x();
+  double nearest[2] = {std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity()};  // left, right
+  double gap[2] = {0.0, 0.0};
+  for (size_t i = 0; i < photo_.detections.size(); ++i) {
+    if (photo_.reference && i == *photo_.reference) continue;
+    const markers::MarkerDetection& d = photo_.detections[i];
+    const Eigen::Vector3d p = InBase(d);
+    if (d.id == options_.reference.wall_marker_id && reference_depth &&
+        p.x() > *reference_depth - kSameWallDepthM) {
+      continue;
+    }
+    const int side = p.y() > 0.0 ? 0 : 1;
+    const double distance = localise::FloorDistance(d.T_camera_marker);
+    if (distance < nearest[side]) {
+      nearest[side] = distance;
+      gap[side] = std::abs(p.y()) - options_.robot_half_width_m;
+    }
+  }
+  // A marker within the robot's width is ahead, not beside: the evasion deals with it.
+  for (int side = 0; side < 2; ++side) {
+    if (std::isfinite(nearest[side]) && gap[side] > 0.0 &&
+        gap[side] < options_.lateral_clearance_m) {
+      facts.lateral_adjust = true;
+      lateral_turn_sign_ = side == 0 ? -1 : +1;  // step away from it
+      LOG_INFO("explore: C_f: marker " << gap[side] << " m beside the path on the "
+                                       << (side == 0 ? "left" : "right") << ": adjust");
+      return;
+    }
+  }
+}
+
+std::optional<Eigen::Isometry3d> Explorer::PredictedCamera(double pan_rad) const {
+  if (!predicted_base_) return std::nullopt;
+  return localise::CameraPose(*predicted_base_, options_.camera_mount, pan_rad);
+}
+
+void Explorer::Localise(PhotoRecord& photo) {
+  const localise::CameraMount& mount = options_.camera_mount;
+  if (!T_map_origin_ && photo.reference) {
+    // The first reference marker ever chosen is the map's origin.
+    T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
+                                           mount, photo.pan_rad);
+    LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
+  }
+  const std::optional<Eigen::Isometry3d> predicted = PredictedCamera(photo.pan_rad);
+  photo.source = PoseSource::kNone;
+  if (T_map_origin_) {
+    // Eq. 3.4 when a wall marker lies where the origin is expected; before any prediction
+    // (the photo that chose the origin) the reference is the origin.
+    double best = options_.origin_gate_m;
+    for (size_t i = 0; i < photo.detections.size(); ++i) {
+      const markers::MarkerDetection& d = photo.detections[i];
+      if (d.id != options_.reference.wall_marker_id) continue;
+      double miss = 0.0;
+      if (predicted) {
+        miss = ((*predicted * d.T_camera_marker).translation() - T_map_origin_->translation())
+                   .head<2>()
+                   .norm();
+      } else if (photo.reference != i) {
+        continue;
+      }
+      if (miss < best || (!predicted && miss <= best)) {
+        best = miss;
+        photo.source = PoseSource::kOrigin;
+        photo.T_map_camera = localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
+      }
+    }
+  }
+  if (photo.source == PoseSource::kNone && last_localised_ && predicted) {
+    // Eq. 3.5-3.6 through the nearest marker that matches one of the last localised photo.
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (const markers::MarkerDetection& now : photo.detections) {
+      const Eigen::Vector3d where = (*predicted * now.T_camera_marker).translation();
+      for (const markers::MarkerDetection& before : last_localised_->detections) {
+        if (before.id != now.id) continue;
+        const Eigen::Vector3d was =
+            (last_localised_->T_map_camera * before.T_camera_marker).translation();
+        const double distance = localise::FloorDistance(now.T_camera_marker);
+        if ((where - was).head<2>().norm() < options_.match_gate_m && distance < best_distance) {
+          best_distance = distance;
+          photo.source = PoseSource::kChained;
+          photo.T_map_camera = localise::ChainThroughMarker(
+              last_localised_->T_map_camera, before.T_camera_marker, now.T_camera_marker);
+        }
+      }
+    }
+  }
+  if (photo.source == PoseSource::kNone && predicted) {
+    photo.source = moved_since_localised_ ? PoseSource::kPredicted : PoseSource::kSameStop;
+    photo.T_map_camera = *predicted;
+  }
+  if (!photo.localised()) {
+    LOG_WARNING("explore: C_g: photo " << photo.number << " could not be localised");
+    return;
+  }
+  photo.base = localise::BasePose(photo.T_map_camera, mount, photo.pan_rad);
+  predicted_base_ = photo.base;
+  last_localised_ = photo;
+  moved_since_localised_ = false;
+  if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions) {
+    loop_closed_ = true;
+  }
+  LOG_INFO("explore: C_g: photo " << photo.number << " at (" << photo.base.x << ", " << photo.base.y
+                                  << ") m, " << photo.base.yaw * kDeg << " deg ("
+                                  << PoseSourceName(photo.source) << ")");
+}
+
+void Explorer::UpdateMap() { Emit(photo_); }
+
+bool Explorer::CheckAhead(Facts& facts) {
+  if (photo_.reference && photo_.pan_rad == 0.0) {
+    const double distance =
+        localise::FloorDistance(photo_.detections[*photo_.reference].T_camera_marker);
+    if (distance < options_.evasion_distance_m) {
+      facts.too_close = true;
+      LOG_INFO("explore: C_k: reference at " << distance << " m: evade");
+    }
+  }
+  for (const markers::MarkerDetection& d : photo_.detections) {
+    const Eigen::Vector3d p = InBase(d);
+    if (d.id != options_.reference.wall_marker_id &&
+        std::abs(p.y()) <= options_.robot_half_width_m + options_.lateral_clearance_m &&
+        localise::FloorDistance(d.T_camera_marker) < options_.evasion_distance_m) {
+      facts.too_close = true;
+      LOG_INFO("explore: C_k: obstacle marker " << d.id << " ahead: evade");
+    }
+  }
+  if (options_.ultrasonic_before_every_advance && !facts.too_close) return CheckRange(facts);
+  return true;
+}
+
+bool Explorer::Drive(hal::Motion motion, double seconds) {
+  hal::Status status = robot_.drive().Run(motion, hal::Seconds(seconds));
+  if (!status.ok()) return Fail(std::string("motion ") + hal::MotionName(motion), status);
+  moved_since_localised_ = true;
+  return true;
+}
+
+bool Explorer::OrientationAdjust() {
+  const hal::Motion turn =
+      orientation_turn_sign_ > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
+  if (!Drive(turn, options_.orientation_turn_s)) return false;
+  if (predicted_base_) {
+    predicted_base_ =
+        *predicted_base_ *
+        geometry::Pose2{
+            0.0, 0.0,
+            orientation_turn_sign_ * options_.turn_table.AmountFor(options_.orientation_turn_s)};
+  }
+  return true;
+}
+
+bool Explorer::LateralAdjust() {
+  const bool left = lateral_turn_sign_ > 0;
+  const double angle = options_.turn_table.AmountFor(options_.lateral_turn_s);
+  if (!Drive(left ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight, options_.lateral_turn_s) ||
+      !Drive(hal::Motion::kForward, options_.lateral_advance_s) ||
+      !Drive(left ? hal::Motion::kTurnRight : hal::Motion::kTurnLeft, options_.lateral_turn_s)) {
+    return false;
+  }
+  if (predicted_base_) {
+    const double sign = left ? 1.0 : -1.0;
+    predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
+                      geometry::Pose2{options_.advance_table.AmountFor(options_.lateral_advance_s),
+                                      0.0, -sign * angle};
+  }
+  return true;
+}
+
+bool Explorer::Advance() {
+  double seconds = options_.advance_blind_s;
+  if (photo_.reference && photo_.pan_rad == 0.0) {
+    // Algorithm 1: the longest step that stops short of the evasion distance.
+    const double remaining =
+        localise::FloorDistance(photo_.detections[*photo_.reference].T_camera_marker) -
+        options_.evasion_distance_m;
+    seconds = options_.advance_table.LongestStepWithin(remaining);
+  }
+  if (range_m_) {
+    seconds = std::min(seconds, options_.advance_table.LongestStepWithin(
+                                    *range_m_ - options_.ultrasonic_threshold_m));
+  }
+  seconds = std::min(seconds, options_.advance_max_s);
+  if (!Drive(hal::Motion::kForward, seconds)) return false;
+  if (predicted_base_) {
+    predicted_base_ =
+        *predicted_base_ * geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+  }
+  return true;
+}
+
+bool Explorer::Evade() {
+  // Camera pan to verify (section 3.7.6): look where the robot will face after the turn, from
+  // where it stands, so the next photo shares markers with this one.
+  if (options_.evasion_look_pan_rad != 0.0 && predicted_base_) {
+    const hal::PanRange range = robot_.pan().Range();
+    const double look = std::clamp(options_.evasion_look_pan_rad, range.min_rad, range.max_rad);
+    hal::Status pan = robot_.pan().SetAngle(look);
+    if (!pan.ok()) return Fail("C_m (camera pan)", pan);
+    PhotoRecord look_photo;
+    if (!Capture(State::kM, look, look_photo)) return false;
+    Localise(look_photo);
+    Emit(look_photo);
+    pan = robot_.pan().SetAngle(0.0);
+    if (!pan.ok()) return Fail("C_m (camera pan)", pan);
+  }
+  for (int arc = 0; arc < options_.evasion_arcs; ++arc) {
+    if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s)) return false;
+  }
+  ++evasions_;
+  if (predicted_base_) {
+    const Eigen::Isometry3d G = localise::EvasionG(
+        options_.evasion_forward_m, options_.evasion_left_m, options_.evasion_turn_rad);
+    const Eigen::Isometry3d camera = localise::PredictAfterEvasion(
+        localise::CameraPose(*predicted_base_, options_.camera_mount, 0.0), G);
+    predicted_base_ = localise::BasePose(camera, options_.camera_mount, 0.0);
+  }
+  LOG_INFO("explore: C_m: evasion " << evasions_ << " done");
+  return true;
+}
+
+}  // namespace otslam::explore

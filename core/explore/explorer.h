@@ -1,0 +1,121 @@
+// The client's exploration (thesis sections 3.5.3, 3.7 and 4.1): the states of states.h driven
+// on a hal::Robot. At every stop it takes a photo, picks a reference marker, localises the
+// camera in the map frame, hands the photo to the map, and decides the next timed motion:
+// orientation adjust, lateral adjust, advance or evasion. It sees only the HAL, the detector
+// and the map (through the photo sink); never ground truth, so the same loop runs on the robot.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/explore/explore_options.h"
+#include "core/explore/states.h"
+#include "core/geometry/pose2.h"
+#include "core/markers/detection.h"
+#include "hal/robot.h"
+
+namespace otslam::explore {
+
+// How a photo's camera pose was found.
+enum class PoseSource {
+  kNone,       // not localised (no marker to go by, or the photo led to an adjust first)
+  kOrigin,     // the origin marker in view: eq. 3.4
+  kChained,    // through a marker also seen in the previous localised photo: eq. 3.5-3.6
+  kSameStop,   // the robot has not moved since the last localised photo (only the pan changed)
+  kPredicted,  // from the motion tables or G (eq. 3.7-3.8): no marker matched
+};
+const char* PoseSourceName(PoseSource source);
+
+struct PhotoRecord {
+  int number = 0;           // 1, 2, ... across the run (continues after a resume)
+  double stamp_s = 0.0;     // robot clock
+  double pan_rad = 0.0;     // commanded camera pan
+  State state = State::kA;  // the state that took it (C_a, or C_m for the look before a turn)
+  std::vector<markers::MarkerDetection> detections;
+  std::optional<size_t> reference;  // index into detections
+  int evasions = 0;                 // evasions done before the photo (the node's "turns")
+  PoseSource source = PoseSource::kNone;
+  Eigen::Isometry3d T_map_camera = Eigen::Isometry3d::Identity();  // valid when localised
+  geometry::Pose2 base;                                            // robot pose in the map
+  bool localised() const { return source != PoseSource::kNone; }
+};
+
+struct ExploreSummary {
+  bool completed = false;  // the loop was closed (not a budget or an error)
+  std::string end_reason;
+  int photos = 0;
+  int evasions = 0;
+  double seconds = 0.0;                           // robot clock at the end
+  std::optional<Eigen::Isometry3d> T_map_origin;  // the anchor, once the origin was chosen
+};
+
+class Explorer {
+ public:
+  using Detector = std::function<std::vector<markers::MarkerDetection>(const cv::Mat& image)>;
+  // Receives every photo once its processing ends (localised or not); the map adds the
+  // localised ones and saves itself.
+  using PhotoSink = std::function<void(const PhotoRecord& photo)>;
+
+  // Precondition: options.IsValid().
+  Explorer(hal::Robot& robot, Detector detect, PhotoSink sink, ExploreOptions options);
+
+  // Photos are numbered from first_photo_number (a resumed run continues the numbering).
+  void SetFirstPhotoNumber(int number) { next_photo_number_ = number; }
+  // Observer of state changes, for progress displays and tests.
+  void SetStateObserver(std::function<void(State from, State to)> observer) {
+    observer_ = std::move(observer);
+  }
+
+  // Runs from C_in to C_fin. On a HAL error the motors are stopped and the summary says why.
+  ExploreSummary Run();
+
+ private:
+  // One step per state; each fills in the facts Next() reads and returns false on a HAL error.
+  bool CheckRobot(Facts& facts);
+  bool TakePhoto(Facts& facts);
+  bool CheckRange(Facts& facts);
+  void PickReference();
+  void CheckOrientation(Facts& facts);
+  void CheckLateral(Facts& facts);
+  void Localise(PhotoRecord& photo);
+  void UpdateMap();
+  bool CheckAhead(Facts& facts);
+  bool OrientationAdjust();
+  bool LateralAdjust();
+  bool Advance();
+  bool Evade();
+
+  bool Capture(State state, double pan_rad, PhotoRecord& photo);
+  bool Drive(hal::Motion motion, double seconds);
+  bool Fail(const std::string& what, const hal::Status& status);
+  void Emit(const PhotoRecord& photo);
+  std::optional<std::string> EndReason() const;
+  Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
+  std::optional<Eigen::Isometry3d> PredictedCamera(double pan_rad) const;
+
+  hal::Robot& robot_;
+  Detector detect_;
+  PhotoSink sink_;
+  ExploreOptions options_;
+  std::function<void(State, State)> observer_;
+
+  int next_photo_number_ = 1;
+  int photos_ = 0;
+  int evasions_ = 0;
+  bool loop_closed_ = false;
+  bool moved_since_localised_ = true;
+  std::string error_;
+  std::optional<double> range_m_;  // the last ultrasonic reading at this stop
+
+  PhotoRecord photo_;  // the photo being processed
+  bool photo_emitted_ = false;
+  std::optional<PhotoRecord> last_localised_;
+  std::optional<geometry::Pose2> predicted_base_;  // dead reckoning since the last localisation
+  std::optional<Eigen::Isometry3d> T_map_origin_;
+  int lateral_turn_sign_ = 0;      // +1: step to the left, -1: to the right
+  int orientation_turn_sign_ = 0;  // +1: turn left, -1: turn right
+};
+
+}  // namespace otslam::explore
