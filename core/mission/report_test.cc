@@ -1,0 +1,66 @@
+#include "core/mission/report.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace otslam::mission {
+namespace {
+
+using ::testing::HasSubstr;
+
+RunReport Sample() {
+  RunReport r;
+  r.scenario = "thesis-test1";
+  r.markers_mapped = 13;
+  r.images = 40;
+  r.completed = true;
+  r.end_reason = "loop closed";
+  r.joint.ran = true;
+  r.joint.iterations = 12;
+  Evaluation e;
+  e.marker_error_rms_m = 0.01;
+  e.marker_error_max_m = 0.06;
+  e.extent_m = {1.99, 1.2};
+  e.extent_true_m = {2.0, 1.2};
+  r.joint.truth = e;
+  return r;
+}
+
+TEST(Report, JsonHasTheIssuesKeys) {
+  const nlohmann::json j = ReportJson(Sample());
+  for (const char* key : {"markers_mapped", "markers_true", "images", "collisions", "completed"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* method : {"thesis", "joint"}) {
+    for (const char* key :
+         {"iterations", "rms_initial_px", "rms_final_px", "marker_error_rms_m",
+          "marker_error_max_m", "extent_m", "extent_true_m", "ate_m", "seconds"}) {
+      EXPECT_TRUE(j[method].contains(key)) << method << "." << key;
+    }
+  }
+  EXPECT_EQ(j["joint"]["extent_m"][0], 1.99);
+}
+
+TEST(Report, ExpectationsAreJudgedOnTheJointMap) {
+  RunReport r = Sample();
+  Expectations expect;
+  expect.min_markers = 10;
+  expect.max_marker_error_m = 0.05;
+  expect.max_extent_error = 0.02;
+  CheckExpectations(expect, true, r);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_THAT(r.failures[0], HasSubstr("largest marker error 6.0 cm > 5.0 cm"));
+  r.collisions = 2;
+  r.completed = false;
+  CheckExpectations(expect, true, r);
+  EXPECT_EQ(r.failures.size(), 3u);
+  EXPECT_THAT(ReportMarkdown(r), HasSubstr("NOT met"));
+}
+
+TEST(Report, TumLinesAreTimeXYZAndAQuaternion) {
+  const std::string tum = TumTrajectory({{1.5, {0.5, 0.25, M_PI / 2}}});
+  EXPECT_THAT(tum, HasSubstr("1.500000 0.500000 0.250000 0 0 0 0.707106781 0.707106781\n"));
+}
+
+}  // namespace
+}  // namespace otslam::mission
