@@ -150,6 +150,9 @@ bool Explorer::CheckRobot(Facts& facts) {
 }
 
 bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
+  // The photo before this one is done with, whichever way its states went: the map gets the
+  // photos in order.
+  if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
   if (!shot.ok()) return Fail(std::string(StateName(state)) + " (camera)", shot.status());
   photo = PhotoRecord{};
@@ -167,7 +170,6 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
 }
 
 bool Explorer::TakePhoto(Facts& facts) {
-  if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   if (!Capture(State::kA, robot_.pan().Angle(), photo_)) return false;
   photo_emitted_ = false;
   range_m_.reset();

@@ -63,6 +63,8 @@ class Explorer {
 
   // Photos are numbered from first_photo_number (a resumed run continues the numbering).
   void SetFirstPhotoNumber(int number) { next_photo_number_ = number; }
+  // A resumed run keeps the saved map's origin instead of choosing one.
+  void SetOrigin(const Eigen::Isometry3d& T_map_origin) { T_map_origin_ = T_map_origin; }
   // Observer of state changes, for progress displays and tests.
   void SetStateObserver(std::function<void(State from, State to)> observer) {
     observer_ = std::move(observer);
