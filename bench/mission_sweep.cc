@@ -4,8 +4,8 @@
 // <= 5 cm, extent within 2 %) and the median wall times of the whole run and of each
 // optimisation. Not a test: run it by hand, its table goes in the README.
 //
-//   build/release/bench/mission_sweep build/release/tools/otslam 20 \
-//       scenarios/thesis-test1.yaml scenarios/thesis-test2.yaml
+//   build/release/bench/mission_sweep build/release/tools/otslam 20
+//       scenarios/thesis-test1.yaml scenarios/thesis-test2.yaml   (one line)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
