@@ -1,0 +1,34 @@
+// The map on disk: a JSON document (docs/map-format.md) holding everything a run needs to go on
+// after a stop: options, the photo log with every detection, nodes, candidates and the caller's
+// own state. It is rewritten atomically after every photo, so a killed run leaves the previous
+// complete file. Also the thesis's two plain-text tables (lista.dat and Mapa.dat), in its units
+// (centimetres, degrees) and its x-z plane.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/map/map.h"
+
+namespace otslam::map {
+
+constexpr int kMapFormatVersion = 1;
+
+std::string MapToJson(const MarkerMap& map);
+// Throws io::InputError (naming `origin` and the field) for malformed, truncated or
+// inconsistent text, or a format_version newer than kMapFormatVersion.
+MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& origin);
+
+// Written with io::WriteFileAtomically.
+void SaveMap(const std::filesystem::path& file, const MarkerMap& map);
+// Throws io::InputError when the file cannot be read or is not a valid map.
+MarkerMap LoadMap(const std::filesystem::path& file);
+
+// The thesis's detection list: one row per detection of every photo (photo, ID, index, the 12
+// pixel coordinates, R|t in cm, robot pose in the thesis's x-z plane). Tab-separated, '#' header.
+std::string DetectionTable(const MarkerMap& map);
+// The thesis's map: one row per confirmed node (key, ID, x, y, z in cm of the thesis's frame,
+// orientation in degrees, times seen, turns).
+std::string NodeTable(const MarkerMap& map);
+
+}  // namespace otslam::map

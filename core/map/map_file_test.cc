@@ -1,0 +1,116 @@
+#include "core/map/map_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/input_error.h"
+#include "core/map/synthetic_scene.h"
+
+namespace otslam::map {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    MapFromJson(text, "map.json");
+  } catch (const io::InputError& e) {
+    return std::string(e.what()) + " | field: " + e.field();
+  }
+  return "no error";
+}
+
+TEST(MapFile, RoundTripKeepsEverything) {
+  MarkerMap map = BuildMap(MakeScene(SceneOptions{}));
+  map.set_client_state({{"state", "C_a"}, {"photo", 44}});
+  const std::string text = MapToJson(map);
+  const MarkerMap back = MapFromJson(text, "map.json");
+  EXPECT_EQ(MapToJson(back), text);
+  EXPECT_EQ(back.Nodes().size(), map.Nodes().size());
+  EXPECT_EQ(back.client_state()["state"], "C_a");
+  // Observations are rebuilt from the photo log.
+  const MarkerNode& node = back.Nodes().back();
+  const Observation& o = node.observations.front();
+  EXPECT_EQ(o.points[3], back.FindPhoto(o.photo)->detections[o.detection].points[3]);
+}
+
+TEST(MapFile, ResumedMapEndsAsTheUninterruptedOne) {
+  const SyntheticScene scene = MakeScene(SceneOptions{});
+  const MarkerMap whole = BuildMap(scene);
+
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "otslam_map_resume.json";
+  MarkerMap first(scene.options.map);
+  first.AddFirstPhoto(scene.photos[0], 0);
+  for (int k = 1; k < 20; ++k) first.AddPhoto(scene.photos[k]);
+  SaveMap(file, first);
+
+  MarkerMap resumed = LoadMap(file);
+  for (size_t k = 20; k < scene.photos.size(); ++k) resumed.AddPhoto(scene.photos[k]);
+  EXPECT_EQ(MapToJson(resumed), MapToJson(whole));
+  std::filesystem::remove(file);
+}
+
+TEST(MapFile, RejectsTruncatedNewerAndInconsistentFiles) {
+  const std::string text = MapToJson(BuildMap(MakeScene(SceneOptions{})));
+  EXPECT_THAT(ErrorOf(text.substr(0, text.size() / 2)), HasSubstr("not valid JSON"));
+  EXPECT_THAT(ErrorOf(""), HasSubstr("not valid JSON"));
+
+  nlohmann::json doc = nlohmann::json::parse(text);
+  doc["format_version"] = kMapFormatVersion + 1;
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("newer than this program reads"));
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("field: format_version"));
+
+  doc = nlohmann::json::parse(text);
+  doc["photos"][2]["detections"][0]["points"].erase(0);
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("field: photos[2].detections[0].points"));
+
+  doc = nlohmann::json::parse(text);
+  doc["nodes"][1]["T_map_marker"]["R"][0] = 3.0;
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("rotation matrix"));
+
+  doc = nlohmann::json::parse(text);
+  doc["nodes"][1]["observations"][0]["photo"] = 999;
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("no photo with this number"));
+
+  doc = nlohmann::json::parse(text);
+  doc["options"].erase("mount");
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("field: options.mount"));
+
+  doc = nlohmann::json::parse(text);
+  doc["format"] = "something else";
+  EXPECT_THAT(ErrorOf(doc.dump()), HasSubstr("otslam-map"));
+
+  EXPECT_THROW(LoadMap("/nonexistent/map.json"), io::InputError);
+}
+
+TEST(MapFile, ThesisTablesUseCentimetresInTheOriginsFrame) {
+  const MarkerMap map = BuildMap(MakeScene(SceneOptions{}));
+  const std::string nodes = NodeTable(map);
+  std::istringstream lines(nodes);
+  std::string line;
+  int rows = 0;
+  std::string origin_row;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("key", 0) == 0) continue;
+    if (rows++ == 0) origin_row = line;
+  }
+  EXPECT_EQ(rows, static_cast<int>(map.Nodes().size()));
+  EXPECT_EQ(origin_row.substr(0, 4), "0\t1\t");
+  EXPECT_THAT(origin_row, HasSubstr("0.00\t0.00\t0.00\t0.00"));
+
+  const std::string detections = DetectionTable(map);
+  int detection_rows = 0;
+  std::istringstream dl(detections);
+  while (std::getline(dl, line)) detection_rows += !line.empty() && line[0] != '#';
+  int expected = 1;  // the header row
+  for (const PhotoRecord& p : map.Photos()) expected += static_cast<int>(p.detections.size());
+  EXPECT_EQ(detection_rows, expected);
+}
+
+}  // namespace
+}  // namespace otslam::map
