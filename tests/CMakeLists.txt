@@ -13,6 +13,6 @@ add_test(NAME dependency_rule
 
 # Printing and calibration commands, end to end.
 otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
-            LINK otslam_core opencv_imgcodecs)
+            LINK otslam_chessboard_photos opencv_imgcodecs)
 target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
 add_dependencies(cli_markers_calibrate_test otslam)

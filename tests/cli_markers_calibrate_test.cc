@@ -6,8 +6,11 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <string>
 
+#include "core/camera/camera_model.h"
+#include "core/camera/chessboard_photos.h"
 #include "core/print/page.h"
 #include "core/print/page_render.h"
 #include "tests/run_otslam.h"
@@ -71,6 +74,82 @@ TEST_F(CliMarkers, BadUsageExitsTwoWithAMessage) {
     EXPECT_THAT(o.output, HasSubstr(message)) << args;
   }
   EXPECT_FALSE(fs::exists(dir_ / "x.pdf"));
+}
+
+// The table row that starts with a photo's name ("" when there is none).
+std::string LineFor(const std::string& output, const fs::path& photo) {
+  std::istringstream lines(output);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind(photo.string() + " ", 0) == 0) return line;
+  }
+  return "";
+}
+
+class CliCalibrate : public CliMarkers {
+ protected:
+  // Photos of the thesis board through the thesis camera, and two that cannot be used.
+  std::string WritePhotos(int count) {
+    using namespace otslam::camera;
+    const ChessboardPhotographer photographer(ThesisCamera(), DefaultChessboardSpec());
+    std::mt19937 rng(3);
+    std::string list;
+    int i = 0;
+    for (const BoardPose& pose : photographer.VariedPoses(count, 11)) {
+      const fs::path file = dir_ / ("board" + std::to_string(++i) + ".png");
+      cv::imwrite(file.string(), photographer.Photograph(pose, BoardLook{}, &rng));
+      list += " " + file.string();
+    }
+    return list;
+  }
+};
+
+TEST_F(CliCalibrate, CalibratesReportsBadPhotosAndWritesTheFile) {
+  std::string photos = WritePhotos(12);
+  cv::imwrite((dir_ / "blank.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  cv::imwrite((dir_ / "small.png").string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(128)));
+  photos += " " + (dir_ / "blank.png").string() + " " + (dir_ / "small.png").string();
+  const fs::path out = dir_ / "camera.yaml";
+  const Outcome run =
+      RunOtslam("calibrate --board 8x6 --square 0.025 --out " + out.string() + photos);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(LineFor(run.output, dir_ / "blank.png"),
+              ::testing::MatchesRegex(".* 640x480 +- +not used: no chessboard of 8x6 inner "
+                                      "corners found whole"));
+  EXPECT_THAT(LineFor(run.output, dir_ / "small.png"),
+              ::testing::MatchesRegex(".* 320x240 +- +not used: wrong size: 320x240, most "
+                                      "photos are 640x480"));
+  EXPECT_THAT(LineFor(run.output, dir_ / "board1.png"),
+              ::testing::MatchesRegex(".* 640x480 +0\\.0[0-9]+"));
+  EXPECT_THAT(run.output, HasSubstr("calibrated from 12 of 14 photos: RMS reprojection error 0.0"));
+  EXPECT_THAT(run.output, HasSubstr("wrote " + out.string()));
+  const otslam::camera::CameraModel fit = otslam::camera::LoadCameraModel(out);
+  const otslam::camera::CameraModel truth = otslam::camera::ThesisCamera();
+  EXPECT_EQ(fit.width, 640);
+  EXPECT_NEAR(fit.fx, truth.fx, 1.5);
+  EXPECT_NEAR(fit.fy, truth.fy, 1.5);
+  EXPECT_NEAR(fit.cx, truth.cx, 1.5);
+  EXPECT_NEAR(fit.cy, truth.cy, 1.5);
+}
+
+TEST_F(CliCalibrate, BadUsageExitsTwoWithAMessage) {
+  const std::string photos = WritePhotos(3);
+  const std::string out = " --out " + (dir_ / "camera.yaml").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"calibrate --board 8by6 --square 0.025" + out + photos, "is not COLSxROWS"},
+      {"calibrate --board 8x6 --square 0" + out + photos, "square must be between"},
+      {"calibrate --board 8x6 --square 0.025" + out, "photos is required"},
+      {"calibrate --board 8x6 --square 0.025" + out + photos,
+       "needs at least 10 usable photos of the chessboard and has 3"},
+      {"calibrate --board 8x6 --square 0.025" + out + " " + (dir_ / "none.png").string(),
+       "not used: no such file"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome o = RunOtslam(args);
+    EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.output;
+    EXPECT_THAT(o.output, HasSubstr(message)) << args;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "camera.yaml"));
 }
 
 }  // namespace

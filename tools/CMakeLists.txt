@@ -9,6 +9,7 @@ add_executable(otslam
 
   # Markers: printing and camera calibration.
   otslam/cmd_markers.cc
+  otslam/cmd_calibrate.cc
 
   # Simulator.
 

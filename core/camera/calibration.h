@@ -5,7 +5,13 @@
 // 25 mm squares (thesis section 3.2).
 #pragma once
 
+#include <array>
+#include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
+#include <vector>
+
+#include "core/camera/camera_model.h"
 
 namespace otslam::camera {
 
@@ -23,5 +29,53 @@ ChessboardSpec DefaultChessboardSpec();  // the thesis's board
 
 // Reads "COLSxROWS" (inner corners, e.g. "8x6"). False with a message naming the text otherwise.
 bool ParseBoardSize(const std::string& text, int* inner_cols, int* inner_rows, std::string* error);
+
+struct CalibrationOptions {
+  ChessboardSpec board;
+  // Fewer usable photos than this is an error. Three fix the pinhole in theory; the five
+  // distortion terms want many views of the board near the picture's edges and corners.
+  int min_photos = 10;
+
+  bool IsValid(std::string* error) const;  // valid board, min_photos >= 3
+};
+CalibrationOptions DefaultCalibrationOptions();
+
+enum class PhotoStatus {
+  kUsed,
+  kUnreadable,  // missing, or not an image OpenCV can decode
+  kWrongSize,   // not the size most of the photos have
+  kNoBoard,     // the chessboard's corners were not all found
+};
+
+struct PhotoReport {
+  std::filesystem::path file;
+  PhotoStatus status = PhotoStatus::kUsed;
+  std::string reason;         // why it was not used, for people; empty when used
+  int width = 0, height = 0;  // pixels; 0 when unreadable
+  double rms_px = 0.0;        // used photos: reprojection RMS of its corners after the fit
+  bool high_error = false;    // used, but its error stands out (blur, a bent board)
+};
+
+struct CalibrationResult {
+  std::vector<PhotoReport> photos;  // one per input, in input order
+  int used = 0;
+  std::string error;                    // empty when calibrated; otherwise why not, for people
+  CameraModel model;                    // meaningful only when error is empty
+  double rms_px = 0.0;                  // over every corner of every used photo
+  std::array<double, 4> sigma_px = {};  // standard deviations of fx, fy, cx, cy
+  double coverage = 0.0;  // share of the picture (in an 8x6 grid of cells) holding corners
+
+  bool ok() const { return error.empty(); }
+};
+
+// Calibrates from the photo files. Bad photos are reported, never thrown; too few usable ones
+// leave `error` set with how many are needed. Precondition: options.IsValid().
+CalibrationResult CalibrateFromPhotos(const std::vector<std::filesystem::path>& files,
+                                      const CalibrationOptions& options);
+
+// The board's inner corners in an 8-bit grey photo, refined to sub-pixel accuracy, row by row
+// (OpenCV's order). False when the board is not found whole.
+bool FindChessboardCorners(const cv::Mat& grey, const ChessboardSpec& board,
+                           std::vector<cv::Point2f>* corners);
 
 }  // namespace otslam::camera

@@ -29,6 +29,7 @@ void AddBackendsCommand(CLI::App& app, Context& context);
 
 // Markers: printing and camera calibration.
 void AddMarkersCommand(CLI::App& app, Context& context);
+void AddCalibrateCommand(CLI::App& app, Context& context);
 
 // Simulator: rendering.
 

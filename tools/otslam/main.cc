@@ -28,6 +28,7 @@ int Main(int argc, char** argv) {
 
   // Markers: printing and camera calibration.
   AddMarkersCommand(app, context);
+  AddCalibrateCommand(app, context);
 
   // Simulator: rendering.
 
