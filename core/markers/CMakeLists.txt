@@ -1,2 +1,3 @@
-target_sources(otslam_core PRIVATE marker_model.cc)
-otslam_test(core_markers_test SOURCES marker_model_test.cc LINK otslam_core opencv_imgcodecs)
+target_sources(otslam_core PRIVATE marker_model.cc order_type.cc)
+otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc
+            LINK otslam_core opencv_imgcodecs)
