@@ -1,3 +1,3 @@
-target_sources(otslam_core PRIVATE marker_model.cc order_type.cc)
-otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc
+target_sources(otslam_core PRIVATE marker_model.cc order_type.cc pose.cc)
+otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc pose_test.cc
             LINK otslam_core opencv_imgcodecs)
