@@ -1,5 +1,6 @@
 #include "core/markers/marker_model.h"
 
+#include <algorithm>
 #include <cassert>
 #include <opencv2/imgproc.hpp>
 
@@ -36,18 +37,36 @@ cv::Mat RenderMarkerBitmap(int id, int square_px, int quiet_zone_px) {
   cv::Mat image(size, size, CV_8UC1, cv::Scalar(255));
   cv::rectangle(image, cv::Rect(quiet_zone_px, quiet_zone_px, square_px, square_px), cv::Scalar(0),
                 cv::FILLED);
-  // fillConvexPoly with 8 fractional bits and pixel centres at +0.5: a model coordinate m lies
-  // at pixel coordinate quiet + m * square / 255 - 0.5 in OpenCV's centre convention.
+  // OpenCV's anti-aliased fill grows a polygon by about a pixel, which moved the triangle's
+  // vertices by a pixel in the bitmap. Instead the triangle's bounding box is filled without
+  // anti-aliasing at kSuper times the resolution and area-averaged down: each pixel's grey is
+  // its covered fraction to within 1/kSuper. At the fine scale, model coordinate m lies at
+  // (quiet + m * square / 255) * kSuper - 0.5 in OpenCV's pixel-centre convention.
+  constexpr int kSuper = 16;
   constexpr int kShift = 8;
   const double scale = static_cast<double>(square_px) / kModelSide;
-  auto to_fixed = [&](const Eigen::Vector2d& m) {
-    return cv::Point(cvRound((quiet_zone_px + m.x() * scale - 0.5) * (1 << kShift)),
-                     cvRound((quiet_zone_px + m.y() * scale - 0.5) * (1 << kShift)));
-  };
   const ModelPoints& model = MarkerModelPoints(id);
-  const cv::Point triangle[3] = {to_fixed(model[2]), to_fixed(model[3]),
-                                 to_fixed({kModelSide / 2, kModelSide / 2})};
-  cv::fillConvexPoly(image, triangle, 3, cv::Scalar(255), cv::LINE_AA, kShift);
+  const Eigen::Vector2d vertices[3] = {model[2], model[3], {kModelSide / 2, kModelSide / 2}};
+  double x0 = size, y0 = size, x1 = 0, y1 = 0;
+  for (const auto& v : vertices) {
+    x0 = std::min(x0, quiet_zone_px + v.x() * scale);
+    y0 = std::min(y0, quiet_zone_px + v.y() * scale);
+    x1 = std::max(x1, quiet_zone_px + v.x() * scale);
+    y1 = std::max(y1, quiet_zone_px + v.y() * scale);
+  }
+  const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(x0), static_cast<int>(y0)),
+                                cv::Point(static_cast<int>(x1) + 2, static_cast<int>(y1) + 2)) &
+                       cv::Rect(0, 0, size, size);
+  cv::Mat fine(box.height * kSuper, box.width * kSuper, CV_8UC1);
+  cv::resize(image(box), fine, fine.size(), 0, 0, cv::INTER_NEAREST);
+  cv::Point triangle[3];
+  for (int k = 0; k < 3; ++k) {
+    const double fx = (quiet_zone_px + vertices[k].x() * scale - box.x) * kSuper - 0.5;
+    const double fy = (quiet_zone_px + vertices[k].y() * scale - box.y) * kSuper - 0.5;
+    triangle[k] = cv::Point(cvRound(fx * (1 << kShift)), cvRound(fy * (1 << kShift)));
+  }
+  cv::fillConvexPoly(fine, triangle, 3, cv::Scalar(255), cv::LINE_8, kShift);
+  cv::resize(fine, image(box), box.size(), 0, 0, cv::INTER_AREA);
   return image;
 }
 

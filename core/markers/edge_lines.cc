@@ -1,0 +1,211 @@
+#include "core/markers/edge_lines.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <memory>
+
+namespace otslam::markers {
+namespace {
+
+// Bilinear grey value; the caller keeps p inside [0, cols-1] x [0, rows-1].
+inline double Sample(const cv::Mat& grey, double x, double y) {
+  const int x0 = std::min(static_cast<int>(x), grey.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), grey.rows - 2);
+  const double fx = x - x0, fy = y - y0;
+  const uint8_t* r0 = grey.ptr<uint8_t>(y0) + x0;
+  const uint8_t* r1 = r0 + grey.step[0];
+  return (1.0 - fy) * ((1.0 - fx) * r0[0] + fx * r0[1]) + fy * ((1.0 - fx) * r1[0] + fx * r1[1]);
+}
+
+struct EdgePoint {
+  Eigen::Vector2d xy;  // undistorted normalised
+  double weight;
+};
+
+std::optional<EdgeLine> WeightedPrincipalLine(const std::vector<EdgePoint>& points) {
+  double total = 0.0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) {
+    total += p.weight;
+    mean += p.weight * p.xy;
+  }
+  if (!(total > 0.0)) return std::nullopt;
+  mean /= total;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector2d d = p.xy - mean;
+    cov += p.weight * d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  EdgeLine line;
+  line.normal = eig.eigenvectors().col(0);  // smallest spread: across the line
+  line.offset = line.normal.dot(mean);
+  return line;
+}
+
+}  // namespace
+
+UndistortionGrid::UndistortionGrid(const camera::CameraModel& camera, int step_px)
+    : camera_(camera),
+      step_px_(step_px),
+      cols_(camera.width / step_px + 2),
+      rows_(camera.height / step_px + 2) {
+  assert(step_px > 0);
+  table_.resize(static_cast<size_t>(cols_) * rows_);
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      table_[r * cols_ + c] = camera.Undistort({c * step_px, r * step_px});
+    }
+  }
+}
+
+Eigen::Vector2d UndistortionGrid::Lookup(const Eigen::Vector2d& pixel) const {
+  const double gx = std::clamp(pixel.x() / step_px_, 0.0, cols_ - 1.000001);
+  const double gy = std::clamp(pixel.y() / step_px_, 0.0, rows_ - 1.000001);
+  const int c = static_cast<int>(gx), r = static_cast<int>(gy);
+  const double fx = gx - c, fy = gy - r;
+  const Eigen::Vector2d* row0 = &table_[r * cols_ + c];
+  const Eigen::Vector2d* row1 = row0 + cols_;
+  return (1.0 - fy) * ((1.0 - fx) * row0[0] + fx * row0[1]) +
+         fy * ((1.0 - fx) * row1[0] + fx * row1[1]);
+}
+
+const UndistortionGrid& CachedUndistortionGrid(const camera::CameraModel& camera) {
+  thread_local std::unique_ptr<UndistortionGrid> cached;
+  auto same = [&](const camera::CameraModel& c) {
+    return c.width == camera.width && c.height == camera.height && c.fx == camera.fx &&
+           c.fy == camera.fy && c.cx == camera.cx && c.cy == camera.cy &&
+           c.distortion == camera.distortion;
+  };
+  if (!cached || !same(cached->camera())) cached = std::make_unique<UndistortionGrid>(camera, 8);
+  return *cached;
+}
+
+namespace {
+
+// Edge points from profiles across the segment a -> b, `to_light` pointing from the dark side to
+// the light side. Each profile's edge is where it crosses the mid-grey between its dark and light
+// extremes around the steepest rise (exact for a step blurred by any symmetric kernel).
+std::vector<EdgePoint> SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid,
+                                  const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                  const Eigen::Vector2d& to_light, double margin_a_px,
+                                  double margin_b_px, double search_px, double spacing_px,
+                                  double min_gradient) {
+  std::vector<EdgePoint> points;
+  const double length = (b - a).norm();
+  const double span = length - margin_a_px - margin_b_px;
+  if (!(span >= 1.0)) return points;
+  const Eigen::Vector2d dir = (b - a) / length;
+  constexpr double kStep = 0.5;  // along the profile, pixels
+  constexpr int kMaxHalf = 16;
+  const int half = std::min(kMaxHalf, static_cast<int>(std::ceil(search_px / kStep)));
+  const int count = 2 * half + 1;
+  const int samples = std::clamp(static_cast<int>(span / spacing_px), 3, 96);
+  const double reach = half * kStep + 0.5;
+  points.reserve(samples);
+  double profile[2 * kMaxHalf + 1];
+  for (int s = 0; s < samples; ++s) {
+    const Eigen::Vector2d base = a + dir * (margin_a_px + span * (s + 0.5) / samples);
+    const Eigen::Vector2d lo = base - reach * to_light, hi = base + reach * to_light;
+    if (std::min({lo.x(), hi.x(), lo.y(), hi.y()}) < 0.0 ||
+        std::max(lo.x(), hi.x()) > grey.cols - 1.0 || std::max(lo.y(), hi.y()) > grey.rows - 1.0) {
+      continue;
+    }
+    for (int k = 0; k < count; ++k) {
+      const Eigen::Vector2d p = base + ((k - half) * kStep) * to_light;
+      profile[k] = Sample(grey, p.x(), p.y());
+    }
+    // Steepest dark-to-light rise over one pixel (two steps).
+    int best = -1;
+    double best_d = 0.0;
+    for (int k = 1; k + 1 < count; ++k) {
+      const double d = profile[k + 1] - profile[k - 1];
+      if (d > best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    if (best < 1 || best > count - 2 || best_d < min_gradient) continue;
+    double dark = profile[best], light = profile[best];
+    for (int k = 0; k <= best; ++k) dark = std::min(dark, profile[k]);
+    for (int k = best; k < count; ++k) light = std::max(light, profile[k]);
+    const double mid = 0.5 * (dark + light);
+    int j = best;
+    while (j > 0 && profile[j] > mid) --j;
+    while (j + 1 < count - 1 && profile[j + 1] <= mid) ++j;
+    if (!(profile[j] <= mid && profile[j + 1] > mid)) continue;
+    const double offset = (j + (mid - profile[j]) / (profile[j + 1] - profile[j]) - half) * kStep;
+    points.push_back({grid.Lookup(base + offset * to_light), light - dark});
+  }
+  return points;
+}
+
+// The weighted principal line after dropping profiles caught by texture or a neighbouring edge.
+std::optional<EdgeLine> RobustLine(std::vector<EdgePoint> points, double px_per_unit) {
+  if (points.size() < 3) return std::nullopt;
+  std::optional<EdgeLine> line = WeightedPrincipalLine(points);
+  if (!line) return std::nullopt;
+  std::vector<double> residuals;
+  for (const auto& p : points) {
+    residuals.push_back(std::abs(line->normal.dot(p.xy) - line->offset) * px_per_unit);
+  }
+  std::vector<double> sorted = residuals;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = std::max(0.2, 3.0 * 1.4826 * sorted[sorted.size() / 2]);
+  std::vector<EdgePoint> kept;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (residuals[i] <= limit) kept.push_back(points[i]);
+  }
+  if (kept.size() < 3) return std::nullopt;
+  if (kept.size() < points.size()) line = WeightedPrincipalLine(kept);
+  return line;
+}
+
+// The pixel on `line` nearest (in undistorted coordinates) to `pixel`.
+Eigen::Vector2d ProjectOntoLine(const UndistortionGrid& grid, const EdgeLine& line,
+                                const Eigen::Vector2d& pixel) {
+  const Eigen::Vector2d xy = grid.Lookup(pixel);
+  const Eigen::Vector2d on = xy - (line.normal.dot(xy) - line.offset) * line.normal;
+  return grid.camera().Project({on.x(), on.y(), 1.0});
+}
+
+}  // namespace
+
+std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid& grid,
+                                    const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                    bool dark_on_left, double margin_a_px, double margin_b_px,
+                                    const EdgeFitOptions& options) {
+  const Eigen::Vector2d dir = (b - a).normalized();
+  const Eigen::Vector2d left(dir.y(), -dir.x());  // screen left of a -> b (y down)
+  const Eigen::Vector2d to_light = dark_on_left ? Eigen::Vector2d(-left) : left;
+  const double px_per_unit = grid.camera().fx;
+  // Pass 1 finds the edge near the coarse outline; pass 2 samples densely across the fitted
+  // line with short profiles that see nothing but this edge.
+  const std::optional<EdgeLine> coarse =
+      RobustLine(SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px,
+                            1.0, options.min_gradient),
+                 px_per_unit);
+  if (!coarse) return std::nullopt;
+  const Eigen::Vector2d a2 = ProjectOntoLine(grid, *coarse, a);
+  const Eigen::Vector2d b2 = ProjectOntoLine(grid, *coarse, b);
+  const Eigen::Vector2d dir2 = (b2 - a2).normalized();
+  const Eigen::Vector2d left2(dir2.y(), -dir2.x());
+  const Eigen::Vector2d to_light2 = left2.dot(to_light) > 0.0 ? left2 : Eigen::Vector2d(-left2);
+  const std::optional<EdgeLine> fine = RobustLine(
+      SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
+                 std::min(options.search_px, options.refine_search_px), 0.5, options.min_gradient),
+      px_per_unit);
+  return fine ? fine : coarse;
+}
+
+std::optional<Eigen::Vector2d> Intersect(const EdgeLine& a, const EdgeLine& b) {
+  Eigen::Matrix2d m;
+  m << a.normal.transpose(), b.normal.transpose();
+  const double det = m.determinant();
+  if (std::abs(det) < 1e-6) return std::nullopt;
+  return m.inverse() * Eigen::Vector2d(a.offset, b.offset);
+}
+
+}  // namespace otslam::markers
