@@ -181,6 +181,25 @@ TEST_F(Calibration, ReportsEveryUnusablePhotoByNameAndWhy) {
   }
 }
 
+TEST_F(Calibration, APhotoThroughAnotherLensStandsOut) {
+  CameraModel other = ThesisCamera();
+  other.fx *= 1.1;
+  other.fy *= 1.1;
+  other.distortion = {-0.3, 0.1, 0.0, 0.0, 0.0};
+  const ChessboardPhotographer photographer(other, DefaultChessboardSpec());
+  std::mt19937 rng(9);
+  std::vector<fs::path> files = *files_;
+  files.push_back(*dir_ / "other_lens.png");
+  cv::imwrite(files.back().string(),
+              photographer.Photograph(photographer.VariedPoses(1, 4)[0], BoardLook{}, &rng));
+  const CalibrationResult result = CalibrateFromPhotos(files, DefaultCalibrationOptions());
+  ASSERT_TRUE(result.ok()) << result.error;
+  for (const PhotoReport& photo : result.photos) {
+    EXPECT_EQ(photo.high_error, photo.file == files.back())
+        << photo.file << " rms " << photo.rms_px;
+  }
+}
+
 TEST_F(Calibration, TooFewUsablePhotosSaysHowManyAreNeeded) {
   const std::vector<fs::path> few(files_->begin(), files_->begin() + 4);
   const CalibrationResult result = CalibrateFromPhotos(few, DefaultCalibrationOptions());
