@@ -41,6 +41,7 @@ add_subdirectory(hal/pi)
 if(OTSLAM_BUILD_SIM)
   add_subdirectory(sim)
 endif()
+add_subdirectory(hal/remote)
 add_subdirectory(tools)
 if(OTSLAM_BUILD_TESTS OR OTSLAM_BUILD_BENCH)
   add_subdirectory(tests/support)  # photos with ground truth, for tests and benchmarks

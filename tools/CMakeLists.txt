@@ -16,6 +16,7 @@ add_executable(otslam
   # Mission.
 
   # Robot servers.
+  otslam/cmd_robotd.cc
 
 )
 target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -28,5 +29,5 @@ if(TARGET otslam_sim)
 endif()
 
 # Raspberry Pi and remote backends.
-target_link_libraries(otslam PRIVATE otslam_pi)
+target_link_libraries(otslam PRIVATE otslam_pi otslam_remote)
 

@@ -17,7 +17,7 @@ otslam_library(otslam_pi
                opencv_videoio Threads::Threads)
 
 if(OTSLAM_BUILD_TESTS)
-  otslam_library(otslam_pi_fakes SOURCES testing/fake_gpio.cc PUBLIC_LINK otslam_hal)
+  otslam_library(otslam_pi_fakes SOURCES testing/fake_gpio.cc testing/fake_pi.cc PUBLIC_LINK otslam_pi)
   otslam_test(pi_test
     SOURCES pi_config_test.cc motor_board_test.cc pi_drive_test.cc servo_test.cc
             ultrasonic_test.cc frame_convert_test.cc

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "hal/pi/pi_robot.h"
-#include "hal/pi/testing/fake_gpio.h"
+#include "hal/pi/testing/fake_pi.h"
 
 namespace otslam::pi {
 namespace {
@@ -24,13 +24,6 @@ using testing::LatchedBytes;
 
 constexpr int kLatch = 21;
 const std::set<int> kEnables = {5, 6, 13, 19};
-
-PiConfig FullSpeedConfig() {
-  PiConfig config;
-  config.drive.duty = 1.0;  // no PWM thread: the record is exact
-  config.camera.source = CameraSource::kNone;
-  return config;
-}
 
 // A fake clock whose long waits (the primitives', not the microsecond edges) can be made to
 // hang, as a caller would that is descheduled or blocked.
@@ -69,27 +62,16 @@ class StallingClock : public FakeClock {
   int stalled_ = 0;
 };
 
-struct Rig {
-  explicit Rig(const PiConfig& config = FullSpeedConfig(), bool signals = false,
-               std::unique_ptr<FakeClock> fake_clock = std::make_unique<FakeClock>()) {
-    clock = fake_clock.get();
-    auto fake_gpio = std::make_unique<FakeGpio>(*clock);
-    gpio = fake_gpio.get();
-    robot = std::make_unique<PiRobot>(
-        config, PiRobot::Devices{std::move(fake_clock), std::move(fake_gpio), nullptr, {}, {}},
-        signals);
-    EXPECT_TRUE(robot->Start().ok());
-    gpio->ClearWrites();
-  }
-  FakeClock* clock;
-  FakeGpio* gpio;
-  std::unique_ptr<PiRobot> robot;
-};
+using Rig = testing::FakePi;
+using testing::FullSpeedConfig;
 
 template <typename Done>
 bool WaitFor(Done done) {  // real time, generous: the machine may be busy
-  for (int i = 0; i < 1000 && !done(); ++i) std::this_thread::sleep_for(5ms);
-  return done();
+  for (int i = 0; i < 1000; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return false;
 }
 
 TEST(PiDrive, EveryPrimitiveShiftsItsByteRunsItsTimeAndStops) {
@@ -196,6 +178,7 @@ TEST(PiDrive, SigintStopsTheMotorsAndRefusesFurtherMotion) {
 }
 
 TEST(PiDriveDeathTest, ExitWithRunningMotorsStopsThem) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // the robot has threads
   const std::string log = ::testing::TempDir() + "pi_exit_writes.txt";
   std::remove(log.c_str());
   EXPECT_EXIT(

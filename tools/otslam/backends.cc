@@ -1,5 +1,6 @@
 // The one place that knows which backends exist; the core only sees hal::Robot.
 #include "hal/pi/pi_robot.h"
+#include "hal/remote/remote_robot.h"
 #include "tools/otslam/commands.h"
 // Simulator.
 #ifdef OTSLAM_HAVE_SIM
@@ -21,6 +22,9 @@ void RegisterBackends([[maybe_unused]] hal::BackendRegistry& registry) {
                     pi::OpenPiRobot);
 
   // Remote robot.
+  registry.Register("remote",
+                    "a robot served by `otslam robotd` elsewhere; settings: host, control_port",
+                    remote::OpenRemoteRobot);
 }
 
 }  // namespace otslam::cli

@@ -38,6 +38,7 @@ void AddCalibrateCommand(CLI::App& app, Context& context);
 // Mission: scenario runs.
 
 // Robot servers.
+void AddRobotdCommand(CLI::App& app, Context& context);
 
 // Registers every backend this build was compiled with.
 void RegisterBackends(hal::BackendRegistry& registry);

@@ -37,6 +37,7 @@ int Main(int argc, char** argv) {
   // Mission: scenario runs.
 
   // Robot servers.
+  AddRobotdCommand(app, context);
 
   try {
     app.parse(argc, argv);
