@@ -10,7 +10,7 @@ otslam_library(otslam_remote
 if(OTSLAM_BUILD_TESTS)
   otslam_test(remote_test
     SOURCES protocol_test.cc robot_session_test.cc remote_robot_test.cc
-    LINK otslam_remote otslam_pi otslam_pi_fakes)
+    LINK otslam_remote otslam_pi otslam_pi_fakes otslam_test_support)
   if(TARGET otslam_sim)
     otslam_test(remote_sim_test SOURCES remote_sim_test.cc LINK otslam_remote otslam_sim)
   endif()

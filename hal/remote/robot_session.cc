@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
 
 #include "hal/remote/protocol.h"
 
@@ -33,6 +34,12 @@ std::string Join(const std::vector<double>& values) {
 }
 
 }  // namespace
+
+Detector MarkerDetector(camera::CameraModel camera, markers::DetectorOptions options) {
+  return [camera = std::move(camera), options = std::move(options)](const cv::Mat& image) {
+    return markers::DetectMarkers(image, camera, options);
+  };
+}
 
 RobotSession::RobotSession(hal::Robot& robot, Detector detector)
     : robot_(robot), detector_(std::move(detector)) {}
@@ -199,7 +206,13 @@ std::string RobotSession::Detect() {
   }
   auto photo = robot_.camera().Capture();
   if (!photo.ok()) return ErrorLine(photo.status());
-  const std::vector<markers::MarkerDetection> detections = detector_(photo->image);
+  std::vector<markers::MarkerDetection> detections;
+  try {
+    detections = detector_(photo->image);
+  } catch (const std::invalid_argument& e) {  // a photo the detector cannot take (its size)
+    return ErrorLine(
+        hal::Status(hal::StatusCode::kDeviceError, std::string("detector: ") + e.what()));
+  }
   std::string reply = OkLine({{"photo", std::to_string(photo->number)},
                               {"stamp", FormatSeconds(photo->stamp)},
                               {"time", FormatSeconds(robot_.clock().Now())},

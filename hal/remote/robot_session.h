@@ -9,13 +9,18 @@
 #include <string_view>
 #include <vector>
 
+#include "core/camera/camera_model.h"
 #include "core/markers/detection.h"
+#include "core/markers/detector.h"
 #include "hal/robot.h"
 
 namespace otslam::remote {
 
 // Runs the marker detector on a photo (robotd wires in core/markers' detector).
 using Detector = std::function<std::vector<markers::MarkerDetection>(const cv::Mat& image)>;
+
+// The marker detector of core/markers for photos of `camera`.
+Detector MarkerDetector(camera::CameraModel camera, markers::DetectorOptions options);
 
 enum class Channel { kControl, kVision };
 

@@ -8,6 +8,7 @@
 
 #include "hal/pi/testing/fake_pi.h"
 #include "hal/remote/protocol.h"
+#include "tests/support/marker_scene.h"
 
 namespace otslam::remote {
 namespace {
@@ -145,6 +146,42 @@ TEST(RobotSession, VisionPhotoSendsExactPixels) {
   EXPECT_EQ(static_cast<uint8_t>(reply[newline + 1 + 640 * 2 + 5]), (2 * 3 + 5 * 7 + 11) % 256);
   EXPECT_EQ(s("1 0.5", Channel::kVision).substr(0, 18), "error bad-request ");
   EXPECT_EQ(s("detect", Channel::kVision).substr(0, 18), "error unavailable ");
+}
+
+// The vision server runs the real detector on the robot's photo and sends the thesis's tuples:
+// the same as detecting the same photo in-process, marker for marker.
+TEST(RobotSession, DetectSendsTheDetectorsTuples) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  std::vector<test_support::PlacedMarker> placed;
+  for (int id : {1, 3}) {
+    test_support::PlacedMarker m;
+    m.id = id;
+    m.art = std::make_shared<test_support::MarkerArt>(test_support::OrderTypeArt(id));
+    m.T_camera_marker = test_support::MarkerPoseOnRay(camera, {id == 1 ? 200.0 : 440.0, 240.0}, 0.6,
+                                                      0.3 * id, 0.2, 0.0);
+    placed.push_back(m);
+  }
+  const test_support::Scene scene = test_support::RenderScene(camera, placed, {});
+  FakePi pi(pi::testing::FullSpeedConfig(), false, std::make_unique<pi::testing::FakeClock>(),
+            scene.image);
+  const Detector detector = MarkerDetector(camera, markers::DefaultDetectorOptions());
+  RobotSession session(*pi.robot, detector);
+  bool quit = false;
+  const std::string reply = session.Handle(Channel::kVision, "p", &quit);
+
+  const auto expected = detector(scene.image);
+  ASSERT_EQ(expected.size(), 2u) << "the detector finds both markers in-process";
+  std::string tuples;
+  for (const auto& d : expected) tuples += FormatDetection(1, d);
+  const size_t header_end = reply.find('\n') + 1;
+  const Reply header = ParseReply(reply.substr(0, header_end));
+  ASSERT_TRUE(header.status.ok()) << reply;
+  EXPECT_EQ(*header.Field("photo"), "1");
+  EXPECT_EQ(*header.Field("found"), "1");
+  EXPECT_EQ(*header.Field("markers"), "2");
+  EXPECT_EQ(reply.substr(header_end), tuples);
+  EXPECT_NE(tuples.find(" id=1 "), std::string::npos);
+  EXPECT_NE(tuples.find(" id=3 "), std::string::npos);
 }
 
 TEST(RobotSession, DetectionTupleFormat) {

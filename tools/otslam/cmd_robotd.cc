@@ -22,6 +22,8 @@ struct RobotdArgs {
   int vision_port = remote::kVisionPort;
   double max_rate = 1000.0;
   std::string seed;
+  std::string camera;  // calibration for the vision server's detector
+  double marker_side_m = markers::DefaultDetectorOptions().marker_side_m;
 };
 
 // SIGINT/SIGTERM end serving; the handler the backend installed (the Pi's motor stop) still
@@ -58,8 +60,12 @@ int RunRobotd(const RobotdArgs& args, Context& context) {
   server_options.control_port = args.control_port;
   server_options.vision_port = args.vision_port;
   server_options.max_lines_per_s = args.max_rate;
-  // The marker detector joins here when core/markers has it (vision `detect`).
-  auto server = remote::RobotServer::Listen(**robot, nullptr, server_options);
+  const camera::CameraModel camera =
+      args.camera.empty() ? camera::ThesisCamera() : camera::LoadCameraModel(args.camera);
+  markers::DetectorOptions detector = markers::DefaultDetectorOptions();
+  detector.marker_side_m = args.marker_side_m;
+  auto server = remote::RobotServer::Listen(**robot, remote::MarkerDetector(camera, detector),
+                                            server_options);
   if (!server.ok()) {
     std::fprintf(stderr, "otslam robotd: %s\n", server.status().ToString().c_str());
     return kExitFailed;
@@ -107,6 +113,11 @@ void AddRobotdCommand(CLI::App& app, Context& context) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "sim: override the scenario's seed");
+  sub->add_option("--camera", args->camera,
+                  "Camera calibration (OpenCV YAML) for `detect`; default the thesis's camera");
+  sub->add_option("--marker-side", args->marker_side_m, "Black square side for `detect`, metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   sub->callback([&context, args] {
     context.action = [&context, args] { return RunRobotd(*args, context); };
   });

@@ -9,16 +9,19 @@
 
 namespace otslam::pi::testing {
 
-// Stands in for the camera device: 640x480 grey frames of a pattern that changes with the photo
-// number, stamped on the clock; each capture costs `exposure` of robot time.
+// Stands in for the camera device: `scene` if given, else 640x480 grey frames of a pattern that
+// changes with the photo number; stamped on the clock; each capture costs `exposure` of robot
+// time.
 class FakeCamera : public hal::Camera {
  public:
-  explicit FakeCamera(hal::Clock& clock, hal::Duration exposure = std::chrono::milliseconds(30))
-      : clock_(clock), exposure_(exposure) {}
+  explicit FakeCamera(hal::Clock& clock, cv::Mat scene = {},
+                      hal::Duration exposure = std::chrono::milliseconds(30))
+      : clock_(clock), scene_(std::move(scene)), exposure_(exposure) {}
   hal::Result<hal::Photo> Capture() override;
 
  private:
   hal::Clock& clock_;
+  cv::Mat scene_;
   hal::Duration exposure_;
   int count_ = 0;
 };
@@ -30,7 +33,8 @@ PiConfig FullSpeedConfig();
 struct FakePi {
   // Builds and starts the robot (servos to their initial angles), then clears the record.
   explicit FakePi(const PiConfig& config = FullSpeedConfig(), bool handle_signals = false,
-                  std::unique_ptr<FakeClock> clock = std::make_unique<FakeClock>());
+                  std::unique_ptr<FakeClock> clock = std::make_unique<FakeClock>(),
+                  cv::Mat scene = {});
   FakeClock* clock;
   FakeGpio* gpio;
   std::unique_ptr<PiRobot> robot;
