@@ -1,39 +1,8 @@
 #include "core/map/frames.h"
 
 #include <cmath>
-#include <string>
 
 namespace otslam::map {
-
-bool CameraMount::IsValid(std::string* error) const {
-  if (!std::isfinite(height_m) || !std::isfinite(forward_m) || height_m <= 0.0) {
-    if (error) *error = "camera mount: height must be positive and both values finite";
-    return false;
-  }
-  return true;
-}
-
-Eigen::Matrix3d RotationPanFromCamera() {
-  Eigen::Matrix3d r;
-  // Columns: the camera's x, y, z axes written in the pan frame.
-  r << 0, 0, 1,  //
-      -1, 0, 0,  //
-      0, -1, 0;
-  return r;
-}
-
-Eigen::Isometry3d BaseFromCamera(const CameraMount& mount, double pan_rad) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                  RotationPanFromCamera();
-  pose.translation() = Eigen::Vector3d(mount.forward_m, 0.0, mount.height_m);
-  return pose;
-}
-
-Eigen::Isometry3d MapFromCamera(const geometry::Pose2& robot, const CameraMount& mount,
-                                double pan_rad) {
-  return robot.ToIsometry3() * BaseFromCamera(mount, pan_rad);
-}
 
 Eigen::Isometry3d MapFromOriginMarker(double height_m) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -47,14 +16,12 @@ Eigen::Isometry3d MapFromOriginMarker(double height_m) {
 
 Eigen::Isometry3d MapFromMarker(const geometry::Pose2& robot, const CameraMount& mount,
                                 double pan_rad, const Eigen::Isometry3d& T_camera_marker) {
-  return MapFromCamera(robot, mount, pan_rad) * T_camera_marker;
+  return localise::CameraPose(robot, mount, pan_rad) * T_camera_marker;
 }
 
 geometry::Pose2 RobotFromMarker(const Eigen::Isometry3d& T_map_marker, const CameraMount& mount,
                                 double pan_rad, const Eigen::Isometry3d& T_camera_marker) {
-  const Eigen::Isometry3d T_map_base =
-      T_map_marker * (BaseFromCamera(mount, pan_rad) * T_camera_marker).inverse();
-  return geometry::Pose2::FromIsometry3(T_map_base);
+  return localise::BasePose(T_map_marker * T_camera_marker.inverse(), mount, pan_rad);
 }
 
 double MarkerFacingYaw(const Eigen::Isometry3d& T_map_marker) {

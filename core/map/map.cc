@@ -19,7 +19,12 @@ bool MapOptions::IsValid(std::string* error) const {
   if (!(marker_side_m > 0.0) || !std::isfinite(marker_side_m)) {
     return fail("marker_side_m must be positive");
   }
-  return mount.IsValid(error);
+  for (double v :
+       {mount.forward_m, mount.left_m, mount.height_m, mount.pan_axis_forward_m, mount.tilt_rad}) {
+    if (!std::isfinite(v)) return fail("camera mount values must be finite");
+  }
+  if (!(mount.height_m > 0.0)) return fail("camera mount height must be positive");
+  return true;
 }
 
 const char* AssociationKindName(Association::Kind kind) {
@@ -206,10 +211,9 @@ std::vector<Association> MarkerMap::AddFirstPhoto(PhotoRecord photo, int origin_
   const markers::MarkerDetection& origin = photo.detections[origin_detection];
   assert(origin.id >= 1 && origin.id <= markers::kNumMarkerIds);
 
-  const Eigen::Isometry3d T_base_marker =
-      BaseFromCamera(options_.mount, photo.pan_rad) * origin.T_camera_marker;
-  origin_height_m_ = T_base_marker.translation().z();
-  const Eigen::Isometry3d T_map_origin = MapFromOriginMarker(origin_height_m_);
+  const Eigen::Isometry3d T_map_origin =
+      localise::OriginAnchor(origin.T_camera_marker, options_.mount, photo.pan_rad);
+  origin_height_m_ = T_map_origin.translation().z();
   photo.robot =
       RobotFromMarker(T_map_origin, options_.mount, photo.pan_rad, origin.T_camera_marker);
 

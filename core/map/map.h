@@ -26,7 +26,7 @@ struct MapOptions {
   double association_gate_m = 0.10;  // thesis: the marker's size
   int sightings_to_confirm = 2;      // thesis: seen at least twice
   double marker_side_m = 0.10;       // black square's side, for reprojection
-  CameraMount mount;
+  CameraMount mount;                 // the camera on the robot (robot model)
   bool IsValid(std::string* error) const;
 };
 

@@ -167,8 +167,12 @@ class MapFileReader {
     options.association_gate_m = o["association_gate_m"].Number();
     options.sightings_to_confirm = o["sightings_to_confirm"].Int(1, kMaxInt);
     options.marker_side_m = o["marker_side_m"].Number();
-    options.mount.height_m = o["mount"]["height_m"].Number();
-    options.mount.forward_m = o["mount"]["forward_m"].Number();
+    const Field mount = o["mount"];
+    options.mount.forward_m = mount["forward_m"].Number();
+    options.mount.left_m = mount["left_m"].Number();
+    options.mount.height_m = mount["height_m"].Number();
+    options.mount.pan_axis_forward_m = mount["pan_axis_forward_m"].Number();
+    options.mount.tilt_rad = mount["tilt_rad"].Number();
     if (std::string why; !options.IsValid(&why)) o.Fail(why);
 
     MarkerMap map(options);
@@ -263,20 +267,24 @@ std::string MapToJson(const MarkerMap& map) {
   for (const auto* list : {&map.Nodes(), &map.Candidates()}) {
     for (const MarkerNode& n : *list) next_key = std::max(next_key, n.key + 1);
   }
-  const json document = {
-      {"format", "otslam-map"},
-      {"format_version", kMapFormatVersion},
-      {"options",
-       {{"association_gate_m", o.association_gate_m},
-        {"sightings_to_confirm", o.sightings_to_confirm},
-        {"marker_side_m", o.marker_side_m},
-        {"mount", {{"height_m", o.mount.height_m}, {"forward_m", o.mount.forward_m}}}}},
-      {"origin_height_m", map.origin_height_m()},
-      {"next_key", next_key},
-      {"photos", photos},
-      {"nodes", nodes},
-      {"candidates", candidates},
-      {"client_state", map.client_state()}};
+  const json document = {{"format", "otslam-map"},
+                         {"format_version", kMapFormatVersion},
+                         {"options",
+                          {{"association_gate_m", o.association_gate_m},
+                           {"sightings_to_confirm", o.sightings_to_confirm},
+                           {"marker_side_m", o.marker_side_m},
+                           {"mount",
+                            {{"forward_m", o.mount.forward_m},
+                             {"left_m", o.mount.left_m},
+                             {"height_m", o.mount.height_m},
+                             {"pan_axis_forward_m", o.mount.pan_axis_forward_m},
+                             {"tilt_rad", o.mount.tilt_rad}}}}},
+                         {"origin_height_m", map.origin_height_m()},
+                         {"next_key", next_key},
+                         {"photos", photos},
+                         {"nodes", nodes},
+                         {"candidates", candidates},
+                         {"client_state", map.client_state()}};
   return document.dump(1) + "\n";
 }
 

@@ -15,7 +15,7 @@ markers::MarkerDetection SeenFrom(const MapOptions& options, const geometry::Pos
                                   const Eigen::Isometry3d& T_map_marker, int id) {
   markers::MarkerDetection d;
   d.id = id;
-  d.T_camera_marker = MapFromCamera(robot, options.mount, 0.0).inverse() * T_map_marker;
+  d.T_camera_marker = localise::CameraPose(robot, options.mount, 0.0).inverse() * T_map_marker;
   return d;
 }
 

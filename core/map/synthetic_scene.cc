@@ -161,17 +161,19 @@ SyntheticScene MakeScene(const SceneOptions& options) {
   for (int k = 0; k < options.photos; ++k) {
     const double s = options.loops * k / (options.photos - 1);
     const geometry::Pose2 robot = map_from_world * PathPose(options, s);
-    // The pan that sees the most markers (ties: the smaller turn); the first photo looks right
-    // at the origin marker.
+    // The pan that sees the most markers (ties: the smaller turn); the first photo, and the last
+    // when the loop ends where it began, look right at the origin marker.
+    const bool at_origin =
+        k == 0 || (k == options.photos - 1 && options.loops == std::round(options.loops));
     std::vector<int> best_seen;
     double best_pan = 0.0;
     for (int step : {0, -1, 1, -2, 2, -3, 3}) {
       const double pan = step * M_PI / 6;
-      if (k == 0 && step != -3) continue;
+      if (at_origin && step != -3) continue;
       std::vector<int> seen;
       for (int m = 0; m < static_cast<int>(scene.markers.size()); ++m) {
         const Eigen::Isometry3d T_camera_marker =
-            MapFromCamera(robot, mo.mount, pan).inverse() * scene.markers[m].T_map_marker;
+            localise::CameraPose(robot, mo.mount, pan).inverse() * scene.markers[m].T_map_marker;
         if (Visible(options, T_camera_marker,
                     markers::MarkerFramePoints(scene.markers[m].id, mo.marker_side_m))) {
           seen.push_back(m);
@@ -191,7 +193,7 @@ SyntheticScene MakeScene(const SceneOptions& options) {
     for (int m : best_seen) {
       const int id = scene.markers[m].id;
       const Eigen::Isometry3d T_camera_marker =
-          MapFromCamera(robot, mo.mount, best_pan).inverse() * scene.markers[m].T_map_marker;
+          localise::CameraPose(robot, mo.mount, best_pan).inverse() * scene.markers[m].T_map_marker;
       photo.detections.push_back(Detect(options, id, per_id[id]++, T_camera_marker, rng));
     }
     const bool sees_origin = std::find(best_seen.begin(), best_seen.end(), 0) != best_seen.end();

@@ -1,0 +1,169 @@
+// The joint bundle adjustment: robot planar poses and marker poses together, origin fixed.
+#include <ceres/ceres.h>
+
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "core/optimise/optimise.h"
+#include "core/optimise/views.h"
+
+namespace otslam::optimise {
+
+bool JointOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(loss_scale_px > 0.0)) return fail("joint optimisation: loss_scale_px must be positive");
+  if (!(max_ambiguity > 0.0 && max_ambiguity <= 1.0)) {
+    return fail("joint optimisation: max_ambiguity must be in (0, 1]");
+  }
+  if (max_iterations < 1 || !(function_tolerance > 0.0)) {
+    return fail("joint optimisation: iterations and tolerance must be positive");
+  }
+  return true;
+}
+
+namespace {
+
+ceres::LossFunction* MakeLoss(const JointOptions& o) {
+  switch (o.loss) {
+    case JointOptions::Loss::kNone:
+      return nullptr;
+    case JointOptions::Loss::kHuber:
+      return new ceres::HuberLoss(o.loss_scale_px);
+    case JointOptions::Loss::kCauchy:
+      return new ceres::CauchyLoss(o.loss_scale_px);
+  }
+  return nullptr;
+}
+
+// One sigma of each placed marker's floor position from the covariance at the solution, scaled
+// by the residuals' variance (Ceres assumes unit-variance residuals). NaN when the covariance
+// cannot be computed (a marker the data leaves free in some direction).
+void MarkerSigmas(ceres::Problem& problem, const ceres::Solver::Summary& solved,
+                  std::vector<std::array<double, 6>>& blocks, const std::vector<int>& placed,
+                  std::vector<OptimisedMarker>& markers) {
+  ceres::Covariance::Options options;
+  options.num_threads = 1;
+  ceres::Covariance covariance(options);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 1; i < placed.size(); ++i) {
+    pairs.emplace_back(blocks[placed[i]].data(), blocks[placed[i]].data());
+  }
+  const int dof = solved.num_residuals_reduced - solved.num_effective_parameters_reduced;
+  const double variance = dof > 0 ? 2.0 * solved.final_cost / dof : 1.0;
+  const bool ok = covariance.Compute(pairs, &problem);
+  for (size_t i = 1; i < placed.size(); ++i) {
+    double c[36];
+    if (!ok ||
+        !covariance.GetCovarianceBlock(blocks[placed[i]].data(), blocks[placed[i]].data(), c)) {
+      markers[i].sigma_xy_m.setConstant(std::nan(""));
+      continue;
+    }
+    // Row-major 6 x 6: the translation's x and y are parameters 3 and 4.
+    markers[i].sigma_xy_m =
+        Eigen::Vector2d(std::sqrt(c[3 * 6 + 3] * variance), std::sqrt(c[4 * 6 + 4] * variance));
+  }
+}
+
+}  // namespace
+
+OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel& camera,
+                           const JointOptions& options) {
+  assert(options.IsValid(nullptr));
+  const auto start = std::chrono::steady_clock::now();
+  int dropped = 0;
+  std::vector<View> all_views = CollectViews(map, options.max_ambiguity, &dropped);
+  const int n_nodes = static_cast<int>(map.Nodes().size());
+  const int n_photos = static_cast<int>(map.Photos().size());
+  const std::vector<bool> linked = LinkedToOrigin(all_views, n_nodes, n_photos);
+  std::vector<View> views;
+  for (const View& v : all_views) {
+    if (linked[v.node]) views.push_back(v);
+  }
+  OptimisedMap result = StartResult(map, "joint", views);
+  OptimisationSummary& summary = result.summary;
+  summary.dropped_ambiguous = dropped;
+  std::vector<int> placed;
+  for (int n = 0; n < n_nodes; ++n) {
+    if (linked[n]) {
+      placed.push_back(n);
+    } else {
+      result.unplaced_keys.push_back(map.Nodes()[n].key);
+    }
+  }
+  if (views.empty()) return result;
+
+  const map::MapOptions& mo = map.options();
+  const std::vector<MarkerPoints> points = NodePoints(map);
+  std::vector<std::array<double, 3>> robot(n_photos);
+  for (int p = 0; p < n_photos; ++p) {
+    const geometry::Pose2& r = map.Photos()[p].robot;
+    robot[p] = {r.x, r.y, r.yaw};
+  }
+  std::vector<std::array<double, 6>> marker(n_nodes);
+  for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(map.Nodes()[n].T_map_marker);
+
+  auto camera_from_marker = [&](const View& v) {
+    const std::array<double, 3>& r = robot[v.photo];
+    const Eigen::Isometry3d T_map_camera =
+        localise::CameraPose({r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad);
+    return T_map_camera.inverse() * FromPoseBlock(marker[v.node].data());
+  };
+  summary.rms_initial_px = ReprojectionRms(views, camera, points, camera_from_marker);
+
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  std::unique_ptr<ceres::LossFunction> loss(MakeLoss(options));
+  for (const View& v : views) {
+    const Eigen::Isometry3d T_camera_base =
+        localise::BaseFromCamera(mo.mount, map.Photos()[v.photo].pan_rad).inverse();
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 6>(
+            new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
+                                  points[v.node], v.observation->points}),
+        loss.get(), robot[v.photo].data(), marker[v.node].data());
+  }
+  // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
+  // marker's floor position and rotation are held (they define M). Its height is not a gauge
+  // freedom: the robots stand on the floor, and the first sighting's height (from one noisy
+  // pose) would otherwise bend every later view of the origin.
+  problem.SetManifold(marker[0].data(), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::SPARSE_SCHUR;
+  // Eigen's sparse Cholesky: one thread whatever OpenMP says (Debian's CHOLMOD starts its own).
+  solver.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  solver.num_threads = 1;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary solved;
+  ceres::Solve(solver, &problem, &solved);
+  summary.iterations = solved.num_successful_steps + solved.num_unsuccessful_steps;
+  summary.converged = solved.termination_type == ceres::CONVERGENCE;
+  summary.termination = solved.message;
+  summary.rms_final_px = ReprojectionRms(views, camera, points, camera_from_marker);
+  summary.rms_final_map_px = summary.rms_final_px;
+
+  for (int n : placed) {
+    result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
+                              FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
+  }
+  for (const View& v : views) {
+    const std::array<double, 3>& r = robot[v.photo];
+    result.robot[v.photo] = {r[0], r[1], geometry::WrapAngle(r[2])};
+  }
+  if (options.compute_uncertainty) {
+    MarkerSigmas(problem, solved, marker, placed, result.markers);
+  }
+  FinishSigmas(summary, result.markers);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace otslam::optimise

@@ -1,0 +1,196 @@
+#include "core/optimise/optimise.h"
+
+#include <gtest/gtest.h>
+
+#include "core/map/synthetic_scene.h"
+
+namespace otslam::optimise {
+namespace {
+
+using map::SceneOptions;
+using map::SyntheticScene;
+
+struct PositionErrors {
+  double rms = 0.0;
+  double max = 0.0;
+};
+
+// Marker position errors (3D, metres) against the scene's truth in M.
+template <typename Pose>
+PositionErrors ErrorsOf(const SyntheticScene& scene, const map::MarkerMap& map, Pose pose_of) {
+  PositionErrors e;
+  int n = 0;
+  for (const map::MarkerNode& node : map.Nodes()) {
+    const Eigen::Isometry3d* pose = pose_of(node);
+    if (!pose) continue;
+    const Eigen::Vector3d truth =
+        scene.markers[map::TrueMarkerOf(scene, node)].T_map_marker.translation();
+    const double d = (pose->translation() - truth).norm();
+    e.rms += d * d;
+    e.max = std::max(e.max, d);
+    ++n;
+  }
+  e.rms = n ? std::sqrt(e.rms / n) : 0.0;
+  return e;
+}
+
+PositionErrors MapErrors(const SyntheticScene& scene, const map::MarkerMap& map) {
+  return ErrorsOf(scene, map, [](const map::MarkerNode& n) { return &n.T_map_marker; });
+}
+
+PositionErrors ResultErrors(const SyntheticScene& scene, const map::MarkerMap& map,
+                            const OptimisedMap& result) {
+  return ErrorsOf(scene, map, [&](const map::MarkerNode& n) -> const Eigen::Isometry3d* {
+    const OptimisedMarker* m = result.Find(n.key);
+    return m ? &m->T_map_marker : nullptr;
+  });
+}
+
+TEST(Optimise, OptionsAreChecked) {
+  std::string why;
+  EXPECT_TRUE(JointOptions{}.IsValid(&why));
+  EXPECT_TRUE(ThesisOptions{}.IsValid(&why));
+  JointOptions joint;
+  joint.max_ambiguity = 0.0;
+  EXPECT_FALSE(joint.IsValid(&why));
+  EXPECT_NE(why.find("max_ambiguity"), std::string::npos);
+  ThesisOptions thesis;
+  thesis.max_iterations_per_view = 0;
+  EXPECT_FALSE(thesis.IsValid(&why));
+}
+
+// Table 4.1's shape: a large initial RMS (the map's averaged poses through drifting robot
+// poses) brought below 1 px by refining each view.
+TEST(Optimise, ThesisMethodRefinesEveryViewBelowOnePixel) {
+  const SyntheticScene scene = map::MakeScene(SceneOptions{});
+  const map::MarkerMap map = map::BuildMap(scene);
+  const OptimisedMap result = OptimiseThesis(map, scene.options.camera);
+  const OptimisationSummary& s = result.summary;
+  EXPECT_TRUE(s.converged) << s.termination;
+  EXPECT_EQ(s.markers, static_cast<int>(map.Nodes().size()));
+  EXPECT_GT(s.rms_initial_px, 3.0);
+  EXPECT_LT(s.rms_final_px, 1.0);
+  EXPECT_GT(s.iterations, s.observations);
+  EXPECT_GT(s.max_sigma_thesis_x_m, 0.0);
+  EXPECT_GT(s.max_sigma_thesis_z_m, 0.0);
+  EXPECT_TRUE(result.markers.front().T_map_marker.isApprox(map.Origin().T_map_marker));
+  // It only polishes the views: the map cannot get much better than the running means.
+  const PositionErrors before = MapErrors(scene, map);
+  const PositionErrors after = ResultErrors(scene, map, result);
+  EXPECT_LT(after.rms, before.rms + 0.01);
+}
+
+TEST(Optimise, JointMeetsTheIssuesBarOnTheThesisArena) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    SceneOptions options;
+    options.seed = seed;
+    const SyntheticScene scene = map::MakeScene(options);
+    const map::MarkerMap map = map::BuildMap(scene);
+    const OptimisedMap result = OptimiseJoint(map, scene.options.camera);
+    const OptimisationSummary& s = result.summary;
+    EXPECT_TRUE(s.converged) << s.termination;
+    EXPECT_TRUE(result.unplaced_keys.empty());
+    EXPECT_LT(s.rms_final_px, 1.0) << "seed " << seed;
+    EXPECT_GT(s.rms_initial_px, s.rms_final_px);
+    const PositionErrors e = ResultErrors(scene, map, result);
+    EXPECT_LE(e.rms, 0.02) << "seed " << seed;
+    EXPECT_LE(e.max, 0.05) << "seed " << seed;
+    // The gauge: the origin has not moved on the floor nor turned; its height is estimated.
+    const Eigen::Isometry3d& origin = result.Find(0)->T_map_marker;
+    EXPECT_TRUE(origin.linear().isApprox(map.Origin().T_map_marker.linear(), 1e-12));
+    EXPECT_EQ(origin.translation().head<2>(), Eigen::Vector2d::Zero());
+    EXPECT_NEAR(origin.translation().z(), scene.markers[0].T_map_marker.translation().z(), 0.005);
+    EXPECT_EQ(result.Find(0)->sigma_xy_m, Eigen::Vector2d::Zero());
+    for (const OptimisedMarker& m : result.markers) {
+      EXPECT_TRUE(m.sigma_xy_m.allFinite()) << "node " << m.key;
+      EXPECT_LT(m.sigma_xy_m.maxCoeff(), 0.05) << "node " << m.key;
+    }
+  }
+}
+
+// Drift and no reset at the origin: chaining error piles up round the loop, and the views of
+// the origin at the end (associated through a wide gate) pull the whole map back.
+TEST(Optimise, ReSeeingTheOriginClosesTheLoop) {
+  SceneOptions options;
+  options.drift_xy_m = 0.006;
+  options.drift_yaw_rad = 0.012;
+  options.reset_at_origin = false;
+  options.map.association_gate_m = 0.3;  // so the drifting sightings still associate
+  options.seed = 4;
+  const SyntheticScene scene = map::MakeScene(options);
+  const map::MarkerMap map = map::BuildMap(scene);
+  const PositionErrors before = MapErrors(scene, map);
+  EXPECT_GT(before.max, 0.08) << "the drift should be visible in the map as built";
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera);
+  const PositionErrors after = ResultErrors(scene, map, result);
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  EXPECT_LE(after.rms, 0.02);
+  EXPECT_LE(after.max, 0.05);
+  EXPECT_GT(map.Origin().times_seen(), 1) << "the loop must end in view of the origin";
+}
+
+TEST(Optimise, MarkersWithNoChainToTheOriginAreReportedNotPlaced) {
+  const SyntheticScene scene = map::MakeScene(SceneOptions{});
+  map::MarkerMap map = map::BuildMap(scene);
+  // Two photos that see only one far marker (and nothing else): it is confirmed, but nothing
+  // ties those photos to the rest, so its place in M is unknown to the joint problem.
+  int number = map.Photos().back().number;
+  const geometry::Pose2 robot{5.0, 5.0, 0.0};
+  Eigen::Isometry3d far = map::MapFromOriginMarker(0.12);
+  far.translation() = Eigen::Vector3d(5.8, 5.0, 0.12);
+  for (int k = 0; k < 2; ++k) {
+    map::PhotoRecord photo;
+    photo.number = ++number;
+    photo.robot = robot;
+    markers::MarkerDetection d;
+    d.id = 2;
+    const Eigen::Isometry3d T_camera_marker =
+        localise::CameraPose(robot, map.options().mount, 0.0).inverse() * far;
+    d.T_camera_marker = T_camera_marker;
+    const auto points = markers::MarkerFramePoints(2, map.options().marker_side_m);
+    for (int j = 0; j < markers::kPointsPerMarker; ++j) {
+      d.points[j] = scene.options.camera.Project(T_camera_marker * points[j]);
+    }
+    photo.detections.push_back(d);
+    map.AddPhoto(photo);
+  }
+  const int far_key = map.Nodes().back().key;
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera);
+  ASSERT_EQ(result.unplaced_keys, std::vector<int>{far_key});
+  EXPECT_EQ(result.Find(far_key), nullptr);
+  EXPECT_EQ(static_cast<int>(result.markers.size()), static_cast<int>(map.Nodes().size()) - 1);
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  EXPECT_EQ(result.robot.size(), map.Photos().size());
+}
+
+TEST(Optimise, EmptyMapsGiveEmptyResults) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const map::MarkerMap empty{map::MapOptions{}};
+  for (const OptimisedMap& r : {OptimiseJoint(empty, camera), OptimiseThesis(empty, camera)}) {
+    EXPECT_TRUE(r.markers.empty());
+    EXPECT_EQ(r.summary.observations, 0);
+    EXPECT_NE(r.summary.termination.find("nothing to optimise"), std::string::npos);
+  }
+}
+
+TEST(Optimise, AmbiguousViewsAreLeftOut) {
+  SceneOptions options;
+  SyntheticScene scene = map::MakeScene(options);
+  int marked = 0;
+  for (size_t k = 1; k < scene.photos.size(); k += 3) {
+    for (auto& d : scene.photos[k].detections) {
+      d.ambiguity = 0.99;
+      ++marked;
+    }
+  }
+  const map::MarkerMap map = map::BuildMap(scene);
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera);
+  EXPECT_GT(result.summary.dropped_ambiguous, 0);
+  EXPECT_LE(result.summary.dropped_ambiguous, marked);
+  JointOptions keep_all;
+  keep_all.max_ambiguity = 1.0;
+  EXPECT_EQ(OptimiseJoint(map, scene.options.camera, keep_all).summary.dropped_ambiguous, 0);
+}
+
+}  // namespace
+}  // namespace otslam::optimise
