@@ -66,6 +66,8 @@ TEST_F(CliMarkers, BadUsageExitsTwoWithAMessage) {
       {"markers --sheet --size 0.1" + out, "do not fit on A4"},
       {"markers --id 1 --size -1" + out, "must be between 0 and 1 m"},
       {"markers --chessboard 8by6" + out, "is not COLSxROWS"},
+      {"markers --chessboard 8x6 --size 0.1" + out, "a chessboard takes --square"},
+      {"markers --id 1 --square 0.03" + out, "--square is for --chessboard"},
       {"markers --id 1 --out /nonexistent-dir/x.pdf", "cannot write /nonexistent-dir/x.pdf"},
   };
   for (const auto& [args, message] : cases) {

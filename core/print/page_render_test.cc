@@ -11,6 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/markers/detector.h"
+
 namespace otslam::print {
 namespace {
 
@@ -33,9 +35,10 @@ cv::Moments DarknessMoments(const cv::Mat& region) {
 // Checks one printed marker in a raster: the black square's width, height and centre, the
 // white triangle's area and centroid (its intensity moments), a probe just inside and just
 // outside each triangle vertex, and a clean quiet zone.
-// `side_tolerance_px` allows for renderers that snap rectangle edges to the pixel grid.
+// Exact renderers (cairo, librsvg) agree with the layout to 0.01 px; `snap_px` allows for those
+// that snap rectangle edges to the pixel grid.
 void ExpectMarkerInRaster(const cv::Mat& grey, const PrintedMarker& marker, double dpi,
-                          const std::string& what, double side_tolerance_px = 0.3) {
+                          const std::string& what, double snap_px = 0.0) {
   SCOPED_TRACE(what + ", marker " + std::to_string(marker.id));
   const double ppm = dpi / kMetresPerInch;
   const double side_px = marker.geometry.side_m * ppm;
@@ -66,10 +69,10 @@ void ExpectMarkerInRaster(const cv::Mat& grey, const PrintedMarker& marker, doub
   const cv::Moments across = DarknessMoments(grey(cv::Rect(from_x, row, span, 1)));
   const cv::Moments down = DarknessMoments(grey(cv::Rect(col, from_y, 1, span)));
   const Eigen::Vector2d square_centre = model_pixel(centre);
-  EXPECT_NEAR(across.m00, side_px, side_tolerance_px);
-  EXPECT_NEAR(down.m00, side_px, side_tolerance_px);
-  EXPECT_NEAR(from_x + across.m10 / across.m00, square_centre.x(), 0.3);
-  EXPECT_NEAR(from_y + down.m01 / down.m00, square_centre.y(), 0.3);
+  EXPECT_NEAR(across.m00, side_px, 0.05 + snap_px);
+  EXPECT_NEAR(down.m00, side_px, 0.05 + snap_px);
+  EXPECT_NEAR(from_x + across.m10 / across.m00, square_centre.x(), 0.05 + snap_px / 2);
+  EXPECT_NEAR(from_y + down.m01 / down.m00, square_centre.y(), 0.05 + snap_px / 2);
 
   // The triangle's whiteness moments over the square's inside (3 px clear of its edges).
   const cv::Rect inside(static_cast<int>(corner.x()) + 3, static_cast<int>(corner.y()) + 3,
@@ -228,6 +231,42 @@ TEST(PageRender, ChessboardCornersAreWhereTheLayoutSays) {
     EXPECT_LE(std::round(cell.x()), 8);
     EXPECT_GE(std::round(cell.y()), 1);
     EXPECT_LE(std::round(cell.y()), 6);
+  }
+}
+
+// The detector, shown a raster of the printed sheet straight on, finds the four markers where the
+// layout put them and nothing else: labels and cut marks never pass for a marker.
+TEST(PageRender, DetectorFindsThePrintedMarkersAndNothingElse) {
+  Page sheet;
+  ASSERT_TRUE(MarkerSheetPage({0.06, 0.015}, &sheet, nullptr));
+  constexpr double kDpi = 80;
+  const cv::Mat grey = RasterisePage(sheet, kDpi);
+  camera::CameraModel camera;  // a distortion-free pinhole of the raster's size
+  camera.width = grey.cols;
+  camera.height = grey.rows;
+  camera.fx = camera.fy = 1000;
+  camera.cx = (grey.cols - 1) / 2.0;
+  camera.cy = (grey.rows - 1) / 2.0;
+  markers::DetectorOptions options = markers::DefaultDetectorOptions();
+  options.marker_side_m = 0.06;
+  const auto detections = markers::DetectMarkers(grey, camera, options);
+  ASSERT_EQ(detections.size(), 4u);
+  const double ppm = kDpi / kMetresPerInch;
+  for (const PrintedMarker& printed : sheet.markers) {
+    const markers::MarkerDetection* match = nullptr;
+    for (const auto& d : detections) {
+      if (d.id == printed.id) match = &d;
+    }
+    ASSERT_NE(match, nullptr) << "marker " << printed.id;
+    const markers::ModelPoints& model = markers::MarkerModelPoints(printed.id);
+    for (int i = 0; i < markers::kPointsPerMarker; ++i) {
+      const Eigen::Vector2d expected = ToPixel(
+          printed.square_origin + model[i] * (printed.geometry.side_m / markers::kModelSide), ppm);
+      // Half a pixel: this checks that the print is what the detector expects; the detector's
+      // own accuracy is measured in its tests.
+      EXPECT_LT((match->points[i] - expected).norm(), 0.5)
+          << "marker " << printed.id << " point " << i;
+    }
   }
 }
 

@@ -20,6 +20,7 @@ struct MarkersArgs {
   std::optional<double> size_m;
   std::optional<double> quiet_zone_m;
   double square_m = 0.025;
+  bool square_given = false;
   double dpi = 300;
 };
 
@@ -78,6 +79,12 @@ int RunMarkers(const MarkersArgs& args) {
         "choose exactly one of --id N (one marker), --sheet (all four on A4) or "
         "--chessboard COLSxROWS");
   }
+  if (args.chessboard && (args.size_m || args.quiet_zone_m)) {
+    return Fail("--size and --quiet-zone are for markers; a chessboard takes --square");
+  }
+  if (!args.chessboard && args.square_given) {
+    return Fail("--square is for --chessboard; a marker's size is --size");
+  }
   if (args.id && (*args.id < 1 || *args.id > markers::kNumMarkerIds)) {
     return Fail("--id must be 1, 2, 3 or 4 (the thesis's four markers), not " +
                 std::to_string(*args.id));
@@ -128,7 +135,10 @@ void AddMarkersCommand(CLI::App& app, Context& context) {
                   "White border around the square in metres (default: a quarter of --size)");
   sub->add_option("--square", args->square_m, "Chessboard square in metres")->capture_default_str();
   sub->add_option("--dpi", args->dpi, "Resolution of PNG output")->capture_default_str();
-  sub->callback([&context, args] { context.action = [args] { return RunMarkers(*args); }; });
+  sub->callback([&context, args, sub] {
+    args->square_given = sub->count("--square") > 0;
+    context.action = [args] { return RunMarkers(*args); };
+  });
 }
 
 }  // namespace otslam::cli
