@@ -33,7 +33,7 @@ function(otslam_library name)
 endfunction()
 
 # otslam_test(NAME SOURCES ... LINK ... [LABELS ...])
-# One GoogleTest executable; its cases are registered with ctest one by one.
+# One GoogleTest executable; its cases are registered with ctest one by one (natively).
 function(otslam_test name)
   if(NOT OTSLAM_BUILD_TESTS)
     return()
@@ -46,6 +46,13 @@ function(otslam_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   otslam_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+  if(CMAKE_CROSSCOMPILING)
+    # Under qemu-user every process takes about half a second to start (OpenCV and libcamera
+    # load some 150 libraries): one ctest entry per executable, not one per case.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+  endif()
 endfunction()

@@ -1,6 +1,11 @@
 # Suites that span modules: the command line as a user meets it, and the layering rule.
+# How the tests start the program: OTSLAM_BINARY="${otslam_command}". In a cross build it runs
+# through the same emulator (qemu-user) as the test itself.
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " otslam_run_prefix)
+string(STRIP "${otslam_run_prefix} $<TARGET_FILE:otslam>" otslam_command)
+
 otslam_test(cli_test SOURCES cli_test.cc LINK otslam_core)
-target_compile_definitions(cli_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+target_compile_definitions(cli_test PRIVATE OTSLAM_BINARY="${otslam_command}")
 add_dependencies(cli_test otslam)
 
 # The core must not depend on any backend: no backend header included in core/ or the hal/
@@ -14,5 +19,5 @@ add_test(NAME dependency_rule
 # Printing and calibration commands, end to end.
 otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
             LINK otslam_chessboard_photos opencv_imgcodecs)
-target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="${otslam_command}")
 add_dependencies(cli_markers_calibrate_test otslam)

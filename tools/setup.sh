@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every system package otslam builds, tests and benchmarks with, from Debian 12.
 # Idempotent and quick when everything is present: apt runs only for what is missing.
-# Usage: tools/setup.sh            (needs root, or sudo on the PATH)
+# Usage: tools/setup.sh [--cross]  (needs root, or sudo on the PATH)
+#   --cross  also the Raspberry Pi cross compilers and qemu-user (tools/cross/)
 set -euo pipefail
 
 packages=(
@@ -17,7 +18,12 @@ packages=(
   # tests and benchmarks (with the peers we measure against)
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev libopencv-contrib-dev
   poppler-utils librsvg2-bin
+  # Debian packages (cpack DEB: dpkg-shlibdeps finds the runtime dependencies)
+  dpkg-dev file
 )
+if [[ "${1:-}" == "--cross" ]]; then
+  packages+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
