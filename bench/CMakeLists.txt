@@ -7,3 +7,10 @@ otslam_warnings(mission_sweep)
 add_executable(optimise_bench optimise_bench.cc)
 target_link_libraries(optimise_bench PRIVATE otslam_synthetic)
 otslam_warnings(optimise_bench)
+
+# The detector against AprilTag 3 and OpenCV ArUco on the same rendered poses.
+find_package(OpenCV 4 REQUIRED COMPONENTS aruco)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+add_executable(detector_bench detector_bench.cc)
+target_link_libraries(detector_bench PRIVATE otslam_test_support opencv_aruco PkgConfig::APRILTAG)
+otslam_warnings(detector_bench)

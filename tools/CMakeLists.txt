@@ -6,6 +6,7 @@ add_executable(otslam
   otslam/backends.cc
   otslam/cmd_backends.cc
   # Markers: detection.
+  otslam/cmd_detect.cc
 
   # Markers: printing and camera calibration.
   otslam/cmd_markers.cc

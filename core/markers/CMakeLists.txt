@@ -4,3 +4,5 @@ otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc po
             LINK otslam_core opencv_imgcodecs)
 otslam_test(core_detector_test SOURCES detector_test.cc
             LINK otslam_core otslam_test_support opencv_imgcodecs)
+otslam_test(core_detector_quality_test SOURCES detector_quality_test.cc
+            LINK otslam_test_support LABELS quality)

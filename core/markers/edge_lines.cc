@@ -142,8 +142,10 @@ std::vector<EdgePoint> SampleEdge(const cv::Mat& grey, const UndistortionGrid& g
   return points;
 }
 
-// The weighted principal line after dropping profiles caught by texture or a neighbouring edge.
-std::optional<EdgeLine> RobustLine(std::vector<EdgePoint> points, double px_per_unit) {
+// The weighted principal line after dropping profiles caught by texture or a neighbouring edge;
+// nullopt if what is left is not straight (RMS above max_rms_px), such as the rim of a hole.
+std::optional<EdgeLine> RobustLine(std::vector<EdgePoint> points, double px_per_unit,
+                                   double max_rms_px) {
   if (points.size() < 3) return std::nullopt;
   std::optional<EdgeLine> line = WeightedPrincipalLine(points);
   if (!line) return std::nullopt;
@@ -160,6 +162,13 @@ std::optional<EdgeLine> RobustLine(std::vector<EdgePoint> points, double px_per_
   }
   if (kept.size() < 3) return std::nullopt;
   if (kept.size() < points.size()) line = WeightedPrincipalLine(kept);
+  if (!line) return std::nullopt;
+  double sum_sq = 0.0;
+  for (const auto& p : kept) {
+    const double r = (line->normal.dot(p.xy) - line->offset) * px_per_unit;
+    sum_sq += r * r;
+  }
+  if (std::sqrt(sum_sq / kept.size()) > max_rms_px) return std::nullopt;
   return line;
 }
 
@@ -186,7 +195,7 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const std::optional<EdgeLine> coarse =
       RobustLine(SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px,
                             1.0, options.min_gradient),
-                 px_per_unit);
+                 px_per_unit, 2.0 * options.max_rms_px);
   if (!coarse) return std::nullopt;
   const Eigen::Vector2d a2 = ProjectOntoLine(grid, *coarse, a);
   const Eigen::Vector2d b2 = ProjectOntoLine(grid, *coarse, b);
@@ -196,8 +205,8 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const std::optional<EdgeLine> fine = RobustLine(
       SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
                  std::min(options.search_px, options.refine_search_px), 0.5, options.min_gradient),
-      px_per_unit);
-  return fine ? fine : coarse;
+      px_per_unit, options.max_rms_px);
+  return fine;
 }
 
 std::optional<Eigen::Vector2d> Intersect(const EdgeLine& a, const EdgeLine& b) {

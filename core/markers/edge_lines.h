@@ -44,6 +44,7 @@ struct EdgeFitOptions {
   double search_px = 2.5;         // half-length of the first profiles across the coarse edge
   double refine_search_px = 1.5;  // half-length of the second profiles across the fitted line
   double min_gradient = 8;  // grey levels per pixel at the steepest rise for a profile to count
+  double max_rms_px = 0.5;  // RMS of the edge points about the line above which it is not straight
 };
 
 // Fits the edge that runs near the segment from `a` to `b` (full-resolution pixels), with the

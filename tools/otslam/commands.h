@@ -26,6 +26,7 @@ struct Context {
 
 void AddBackendsCommand(CLI::App& app, Context& context);
 // Markers: detection.
+void AddDetectCommand(CLI::App& app, Context& context);
 
 // Markers: printing and camera calibration.
 void AddMarkersCommand(CLI::App& app, Context& context);

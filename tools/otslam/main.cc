@@ -25,6 +25,7 @@ int Main(int argc, char** argv) {
   RegisterBackends(context.backends);
   AddBackendsCommand(app, context);
   // Markers: detection.
+  AddDetectCommand(app, context);
 
   // Markers: printing and camera calibration.
   AddMarkersCommand(app, context);

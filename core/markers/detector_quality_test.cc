@@ -1,0 +1,26 @@
+// The quality bars on rendered photos (tests/support/detector_quality.h), with counts
+// small enough for ctest under ASan; bench/detector_bench --quality runs the same sweeps with the
+// full counts (200 frames of six markers, 200 clutter photos, 200 poses per distance).
+// Not here yet because the detector does not meet them (see README): the detection rate of
+// 99.5 % for markers of 40 px and more (measured 98.5 %) and the 95th percentile of the point
+// error at noise sigma 2 (measured 0.41 px against 0.3; the median bar of 0.1 px is met).
+#include "tests/support/detector_quality.h"
+
+#include <gtest/gtest.h>
+
+namespace otslam::markers {
+namespace {
+
+const camera::CameraModel kCamera = camera::ThesisCamera();
+
+TEST(DetectorQuality, NoFalsePositiveOnClutter) {
+  EXPECT_EQ(test_support::ClutterFalsePositives(kCamera, 40, 23), 0);
+}
+
+TEST(DetectorQuality, PoseTranslationErrorNearAndFar) {
+  EXPECT_LE(test_support::Median(test_support::PoseTranslationErrors(kCamera, 0.5, 8, 24)), 0.005);
+  EXPECT_LE(test_support::Median(test_support::PoseTranslationErrors(kCamera, 1.5, 8, 25)), 0.02);
+}
+
+}  // namespace
+}  // namespace otslam::markers
