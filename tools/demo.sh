@@ -7,7 +7,7 @@ tools/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 otslam=build/release/tools/otslam
-if ! "$otslam" run --help >/dev/null 2>&1; then
+if ! "$otslam" --help | grep -q '^  run '; then
   echo "demo: 'otslam run' is not built yet: the simulator and the mission are still open work"
   echo "demo: (see README, 'What works today'). Nothing was run."
   exit 1
