@@ -14,8 +14,11 @@ target_link_libraries(otslam_sim PUBLIC otslam_core otslam_hal box2d::box2d PkgC
 otslam_warnings(otslam_sim)
 
 # World files and rendering.
-target_sources(otslam_sim PRIVATE world_loader.cc)
+target_sources(otslam_sim PRIVATE world_loader.cc lighting.cc procedural_texture.cc camera_mount.cc
+                                  camera_warp.cc sensor_effects.cc gl_scene.cc top_down.cc
+                                  renderer.cc)
 otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
+otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_motion_tables.csv OTSLAM_MOTION_TABLES_CSV)

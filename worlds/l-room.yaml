@@ -52,7 +52,7 @@ markers:
   - {name: O3c, id: 3, box: b4, face: +y}
 
 lighting:
-  ambient: 0.40
+  ambient: 0.60
   background: 0.35
   lights:
     - {type: directional, direction: [-0.3, 0.2, -1.0], intensity: 0.30}

@@ -40,7 +40,7 @@ markers:
 
 lighting:
   # Even, diffuse lab light (the thesis needed uniform light for detection).
-  ambient: 0.45
+  ambient: 0.65
   background: 0.40
   lights:
     - {type: directional, direction: [0.2, 0.3, -1.0], intensity: 0.30}

@@ -33,6 +33,7 @@ void AddMarkersCommand(CLI::App& app, Context& context);
 void AddCalibrateCommand(CLI::App& app, Context& context);
 
 // Simulator: rendering.
+void AddRenderCommand(CLI::App& app, Context& context);
 
 // Simulator: motion characterisation and fitting.
 

@@ -32,6 +32,9 @@ int Main(int argc, char** argv) {
   AddCalibrateCommand(app, context);
 
   // Simulator: rendering.
+#ifdef OTSLAM_HAVE_SIM
+  AddRenderCommand(app, context);
+#endif
 
   // Simulator: motion characterisation and fitting.
 

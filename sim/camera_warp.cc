@@ -1,0 +1,95 @@
+#include "sim/camera_warp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace otslam::sim {
+namespace {
+
+// A pixel whose undistorted ray projects back farther than this has no ray (the lens folds).
+constexpr double kMaxReprojectionPx = 0.02;
+
+bool HasDistortion(const camera::CameraModel& camera) {
+  return std::any_of(camera.distortion.begin(), camera.distortion.end(),
+                     [](double d) { return d != 0.0; });
+}
+
+}  // namespace
+
+bool SameCamera(const camera::CameraModel& a, const camera::CameraModel& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+         a.cx == b.cx && a.cy == b.cy && a.distortion == b.distortion;
+}
+
+CameraWarp MakeCameraWarp(const camera::CameraModel& camera) {
+  CameraWarp warp;
+  warp.camera = camera;
+  warp.pinhole = camera;
+  warp.pinhole.distortion = {};
+  if (!HasDistortion(camera)) return warp;
+
+  // Undistorted rays of every output pixel, and their extent. A polynomial lens model can fold
+  // over near the corners (the thesis's k3 = -1.03 does beyond a distorted radius of 0.68, the
+  // last few pixels of the bottom-right corner): no ray lands there, and those pixels take the
+  // ray of the nearest pixel inward that has one.
+  cv::Mat rays(camera.height, camera.width, CV_32FC2);
+  cv::Mat valid(camera.height, camera.width, CV_8U);
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector2d xy = camera.Undistort({u, v});
+      const bool ok =
+          xy.allFinite() && (camera.Project({xy.x(), xy.y(), 1.0}) - Eigen::Vector2d(u, v)).norm() <
+                                kMaxReprojectionPx;
+      rays.at<cv::Vec2f>(v, u) = {static_cast<float>(xy.x()), static_cast<float>(xy.y())};
+      valid.at<std::uint8_t>(v, u) = ok;
+    }
+  }
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      for (double t = 1.0; !valid.at<std::uint8_t>(v, u) && t > 0.0; t -= 0.002) {
+        const int iu = static_cast<int>(std::lround(camera.cx + t * (u - camera.cx)));
+        const int iv = static_cast<int>(std::lround(camera.cy + t * (v - camera.cy)));
+        if (iu >= 0 && iv >= 0 && iu < camera.width && iv < camera.height &&
+            valid.at<std::uint8_t>(iv, iu)) {
+          rays.at<cv::Vec2f>(v, u) = rays.at<cv::Vec2f>(iv, iu);
+          break;
+        }
+      }
+      const cv::Vec2f xy = rays.at<cv::Vec2f>(v, u);
+      x_min = std::min(x_min, static_cast<double>(xy[0]));
+      x_max = std::max(x_max, static_cast<double>(xy[0]));
+      y_min = std::min(y_min, static_cast<double>(xy[1]));
+      y_max = std::max(y_max, static_cast<double>(xy[1]));
+    }
+  }
+  // The pinhole keeps fx, fy (the same sampling density at the centre) and grows to hold every
+  // ray plus a margin for the bilinear reads at the edge.
+  constexpr double kMarginPx = 2.0;
+  warp.pinhole.cx = std::ceil(-x_min * camera.fx + kMarginPx);
+  warp.pinhole.cy = std::ceil(-y_min * camera.fy + kMarginPx);
+  warp.pinhole.width = static_cast<int>(std::ceil(warp.pinhole.cx + x_max * camera.fx + kMarginPx));
+  warp.pinhole.height =
+      static_cast<int>(std::ceil(warp.pinhole.cy + y_max * camera.fy + kMarginPx));
+
+  cv::Mat map(camera.height, camera.width, CV_32FC2);
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const cv::Vec2f xy = rays.at<cv::Vec2f>(v, u);
+      map.at<cv::Vec2f>(v, u) = {static_cast<float>(camera.fx * xy[0] + warp.pinhole.cx),
+                                 static_cast<float>(camera.fy * xy[1] + warp.pinhole.cy)};
+    }
+  }
+  cv::convertMaps(map, cv::Mat(), warp.map1, warp.map2, CV_16SC2);
+  return warp;
+}
+
+cv::Mat CameraWarp::Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const {
+  if (map1.empty()) return pinhole_image;
+  cv::Mat out;
+  cv::remap(pinhole_image, out, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, border);
+  return out;
+}
+
+}  // namespace otslam::sim

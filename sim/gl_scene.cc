@@ -1,0 +1,440 @@
+#include "sim/gl_scene.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+// osmesa.h brings GL/gl.h; glext.h declares glGenerateMipmap and the anisotropy tokens.
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "core/markers/marker_model.h"
+#include "sim/lighting.h"
+#include "sim/procedural_texture.h"
+
+namespace otslam::sim {
+namespace {
+
+constexpr double kNear = 0.005, kFar = 60.0;  // metres
+constexpr double kInkAlbedo = 0.05, kPaperAlbedo = 0.88;
+
+OSMesaContext AsContext(void* p) { return static_cast<OSMesaContext>(p); }
+
+double Luminance(const Eigen::Vector3d& rgb) {
+  return 0.299 * rgb.x() + 0.587 * rgb.y() + 0.114 * rgb.z();
+}
+
+// A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
+// with its pattern coordinates starting at (a0, b0) metres.
+struct Patch {
+  Eigen::Vector3d origin, axis_a, axis_b, normal;
+  double a0 = 0.0, b0 = 0.0;
+  const SurfaceTexture* texture;
+  std::uint64_t seed;
+};
+
+// Ear clipping for a simple counter-clockwise polygon (the floor of an L-shaped room).
+std::vector<std::array<int, 3>> Triangulate(const std::vector<Eigen::Vector2d>& polygon) {
+  std::vector<int> left(polygon.size());
+  for (size_t i = 0; i < left.size(); ++i) left[i] = static_cast<int>(i);
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  std::vector<std::array<int, 3>> triangles;
+  while (left.size() > 3) {
+    bool clipped = false;
+    for (size_t k = 0; k < left.size() && !clipped; ++k) {
+      const int i = left[(k + left.size() - 1) % left.size()], j = left[k],
+                l = left[(k + 1) % left.size()];
+      if (cross(polygon[i], polygon[j], polygon[l]) <= 0) continue;  // reflex corner
+      bool empty = true;
+      for (int m : left) {
+        if (m == i || m == j || m == l) continue;
+        const auto& p = polygon[m];
+        empty = empty &&
+                !(cross(polygon[i], polygon[j], p) >= 0 && cross(polygon[j], polygon[l], p) >= 0 &&
+                  cross(polygon[l], polygon[i], p) >= 0);
+      }
+      if (!empty) continue;
+      triangles.push_back({i, j, l});
+      left.erase(left.begin() + static_cast<long>(k));
+      clipped = true;
+    }
+    if (!clipped) break;  // degenerate input; the loader rejects those
+  }
+  if (left.size() == 3) triangles.push_back({left[0], left[1], left[2]});
+  return triangles;
+}
+
+// The walls' outer outline: each inner corner pushed out by the thickness along the mitre.
+std::vector<Eigen::Vector2d> OuterOutline(const Walls& walls) {
+  const auto& p = walls.polygon;
+  const size_t n = p.size();
+  std::vector<Eigen::Vector2d> outer(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d in = (p[i] - p[(i + n - 1) % n]).normalized();
+    const Eigen::Vector2d out = (p[(i + 1) % n] - p[i]).normalized();
+    const Eigen::Vector2d n_in(in.y(), -in.x()), n_out(out.y(), -out.x());  // outward normals
+    outer[i] = p[i] + walls.thickness_m * (n_in + n_out) / (1.0 + n_in.dot(n_out));
+  }
+  return outer;
+}
+
+void Vertex(const Eigen::Vector3d& p) { glVertex3d(p.x(), p.y(), p.z()); }
+
+void Colour(const Eigen::Vector3d& rgb) { glColor3d(rgb.x(), rgb.y(), rgb.z()); }
+
+}  // namespace
+
+GlScene::GlScene(const World& world, const RendererOptions& options)
+    : world_(world), options_(options) {
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
+                            0};
+  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!context_) throw std::runtime_error("OSMesa: cannot create an offscreen OpenGL context");
+  MakeCurrent(16, 16);
+  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  if (extensions && std::strstr(extensions, "GL_EXT_texture_filter_anisotropic")) {
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max_anisotropy_);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  BuildStaticScene();
+}
+
+GlScene::~GlScene() {
+  if (context_) OSMesaDestroyContext(AsContext(context_));
+}
+
+void GlScene::MakeCurrent(int width, int height) {
+  if (width != buffer_width_ || height != buffer_height_) {
+    buffer_.assign(static_cast<size_t>(width) * height * 4, 0);
+    buffer_width_ = width;
+    buffer_height_ = height;
+  }
+  if (!OSMesaMakeCurrent(AsContext(context_), buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    throw std::runtime_error("OSMesa: cannot make the context current");
+  }
+}
+
+Eigen::Vector3d GlScene::SensorAlbedo(const Eigen::Vector3d& albedo_rgb) const {
+  return options_.colour ? albedo_rgb : Eigen::Vector3d::Constant(Luminance(albedo_rgb));
+}
+
+Eigen::Vector3d GlScene::Shade(const Eigen::Vector3d& albedo_rgb, const Eigen::Vector3d& point,
+                               const Eigen::Vector3d& normal) const {
+  return options_.exposure * Irradiance(world_.lighting, point, normal) * SensorAlbedo(albedo_rgb);
+}
+
+namespace {
+
+// Uploads an 8-bit RGB image as a mipmapped, anisotropically filtered texture.
+unsigned UploadTexture(const cv::Mat& rgb, float anisotropy) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+               rgb.data);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (anisotropy > 1.0f) {
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
+  }
+  return id;
+}
+
+}  // namespace
+
+void GlScene::BuildStaticScene() {
+  // Textured patches: pattern times light, baked once per texel.
+  auto bake = [&](const Patch& patch) {
+    const double la = patch.axis_a.norm(), lb = patch.axis_b.norm();
+    const int na = std::clamp(static_cast<int>(std::ceil(la / options_.texel_m)), 2, 4096);
+    const int nb = std::clamp(static_cast<int>(std::ceil(lb / options_.texel_m)), 2, 4096);
+    // Light varies slowly: evaluate it every kLightStep texels and interpolate.
+    constexpr int kLightStep = 8;
+    const int ga = na / kLightStep + 2, gb = nb / kLightStep + 2;
+    cv::Mat light(gb, ga, CV_64F);
+    for (int j = 0; j < gb; ++j) {
+      for (int i = 0; i < ga; ++i) {
+        const Eigen::Vector3d point = patch.origin + (i * kLightStep + 0.5) / na * patch.axis_a +
+                                      (j * kLightStep + 0.5) / nb * patch.axis_b;
+        light.at<double>(j, i) =
+            options_.exposure * Irradiance(world_.lighting, point, patch.normal) * 255.0;
+      }
+    }
+    cv::Mat texels(nb, na, CV_8UC3);
+    for (int j = 0; j < nb; ++j) {
+      const int gj = j / kLightStep;
+      const double fj = static_cast<double>(j % kLightStep) / kLightStep;
+      for (int i = 0; i < na; ++i) {
+        const int gi = i / kLightStep;
+        const double fi = static_cast<double>(i % kLightStep) / kLightStep;
+        const double e =
+            (1 - fj) * ((1 - fi) * light.at<double>(gj, gi) + fi * light.at<double>(gj, gi + 1)) +
+            fj * ((1 - fi) * light.at<double>(gj + 1, gi) + fi * light.at<double>(gj + 1, gi + 1));
+        const Eigen::Vector2d ab(patch.a0 + (i + 0.5) / na * la, patch.b0 + (j + 0.5) / nb * lb);
+        const Eigen::Vector3d rgb = e * SensorAlbedo(Albedo(*patch.texture, patch.seed, ab));
+        texels.at<cv::Vec3b>(j, i) = {cv::saturate_cast<std::uint8_t>(rgb.x()),
+                                      cv::saturate_cast<std::uint8_t>(rgb.y()),
+                                      cv::saturate_cast<std::uint8_t>(rgb.z())};
+      }
+    }
+    textures_.push_back(UploadTexture(texels, max_anisotropy_));
+    return textures_.back();
+  };
+  auto draw_patch = [&](const Patch& patch, unsigned texture) {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glBegin(GL_QUADS);
+    glTexCoord2d(0, 0);
+    Vertex(patch.origin);
+    glTexCoord2d(1, 0);
+    Vertex(patch.origin + patch.axis_a);
+    glTexCoord2d(1, 1);
+    Vertex(patch.origin + patch.axis_a + patch.axis_b);
+    glTexCoord2d(0, 1);
+    Vertex(patch.origin + patch.axis_b);
+    glEnd();
+  };
+  const Textures& looks = world_.textures;
+  const std::uint64_t seed = looks.seed * 1000;
+  const auto& inner = world_.walls.polygon;
+  const size_t n = inner.size();
+  const double h = world_.walls.height_m;
+
+  // Floor: one texture over the outline's bounding box, drawn as the outline's triangles.
+  Eigen::Vector2d lo = inner[0], hi = inner[0];
+  for (const auto& p : inner) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Patch floor{Eigen::Vector3d(lo.x(), lo.y(), 0.0),
+                    Eigen::Vector3d(hi.x() - lo.x(), 0, 0),
+                    Eigen::Vector3d(0, hi.y() - lo.y(), 0),
+                    Eigen::Vector3d::UnitZ(),
+                    lo.x(),
+                    lo.y(),
+                    &looks.floor,
+                    seed};
+  const unsigned floor_texture = bake(floor);
+  std::vector<std::pair<Patch, unsigned>> patches;
+  double along = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = inner[i], b = inner[(i + 1) % n];
+    const Eigen::Vector2d s = (b - a).normalized();
+    const Patch wall{Eigen::Vector3d(a.x(), a.y(), 0.0),
+                     Eigen::Vector3d(b.x() - a.x(), b.y() - a.y(), 0.0),
+                     Eigen::Vector3d(0, 0, h),
+                     Eigen::Vector3d(-s.y(), s.x(), 0.0),
+                     along,
+                     0.0,
+                     &looks.walls,
+                     seed + 1};
+    patches.push_back({wall, bake(wall)});
+    along += (b - a).norm();
+  }
+  for (size_t k = 0; k < world_.boxes.size(); ++k) {
+    const Box& box = world_.boxes[k];
+    const auto c = box.Footprint();
+    const double top = box.size_m.z();
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d a = c[e], b = c[(e + 1) % 4];
+      const Eigen::Vector2d s = (b - a).normalized();
+      const Patch side{Eigen::Vector3d(a.x(), a.y(), 0.0),
+                       Eigen::Vector3d(b.x() - a.x(), b.y() - a.y(), 0.0),
+                       Eigen::Vector3d(0, 0, top),
+                       Eigen::Vector3d(s.y(), -s.x(), 0.0),
+                       0.0,
+                       0.0,
+                       &looks.boxes,
+                       seed + 10 + 5 * k + e};
+      patches.push_back({side, bake(side)});
+    }
+    const Patch lid{Eigen::Vector3d(c[0].x(), c[0].y(), top),
+                    Eigen::Vector3d(c[1].x() - c[0].x(), c[1].y() - c[0].y(), 0.0),
+                    Eigen::Vector3d(c[3].x() - c[0].x(), c[3].y() - c[0].y(), 0.0),
+                    Eigen::Vector3d::UnitZ(),
+                    0.0,
+                    0.0,
+                    &looks.boxes,
+                    seed + 14 + 5 * k};
+    patches.push_back({lid, bake(lid)});
+  }
+  for (const auto& marker : world_.markers) MarkerTexture(marker);
+  outside_floor_rgb_ = 0.7 * Shade(looks.floor.colour_rgb, Eigen::Vector3d(lo.x(), lo.y(), 0.0),
+                                   Eigen::Vector3d::UnitZ());
+
+  static_list_ = glGenLists(1);
+  glNewList(static_list_, GL_COMPILE);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glBindTexture(GL_TEXTURE_2D, floor_texture);
+  glBegin(GL_TRIANGLES);
+  for (const auto& tri : Triangulate(inner)) {
+    for (int v : tri) {
+      glTexCoord2d((inner[v].x() - lo.x()) / (hi.x() - lo.x()),
+                   (inner[v].y() - lo.y()) / (hi.y() - lo.y()));
+      glVertex3d(inner[v].x(), inner[v].y(), 0.0);
+    }
+  }
+  glEnd();
+  for (const auto& [patch, texture] : patches) draw_patch(patch, texture);
+  glDisable(GL_TEXTURE_2D);
+  // Wall tops and outer sides: plain, lit at their corners.
+  const std::vector<Eigen::Vector2d> outer = OuterOutline(world_.walls);
+  const Eigen::Vector3d wall_rgb = looks.walls.colour_rgb;
+  glBegin(GL_QUADS);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    for (const Eigen::Vector2d& p : {inner[i], inner[j], outer[j], outer[i]}) {
+      const Eigen::Vector3d q(p.x(), p.y(), h);
+      Colour(Shade(wall_rgb, q, up));
+      Vertex(q);
+    }
+    const Eigen::Vector2d s = (outer[j] - outer[i]).normalized();
+    const Eigen::Vector3d out(s.y(), -s.x(), 0.0);
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d(outer[i].x(), outer[i].y(), 0.0),
+                                     Eigen::Vector3d(outer[j].x(), outer[j].y(), 0.0),
+                                     Eigen::Vector3d(outer[j].x(), outer[j].y(), h),
+                                     Eigen::Vector3d(outer[i].x(), outer[i].y(), h)}) {
+      Colour(Shade(wall_rgb, q, out));
+      Vertex(q);
+    }
+  }
+  glEnd();
+  for (const auto& marker : world_.markers) DrawMarker(marker, marker.T_world_marker);
+  glEndList();
+}
+
+unsigned GlScene::MarkerTexture(const PlacedMarker& marker) {
+  const int square = options_.marker_texels;
+  const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
+  const auto key = std::make_tuple(marker.id, square, quiet);
+  if (auto it = marker_textures_.find(key); it != marker_textures_.end()) return it->second;
+  const cv::Mat bitmap = markers::RenderMarkerBitmap(marker.id, square, quiet);
+  // Printed ink and paper reflect some and most of the light: the texture holds their albedo.
+  cv::Mat grey;
+  bitmap.convertTo(grey, CV_8U, kPaperAlbedo - kInkAlbedo, 255.0 * kInkAlbedo);
+  cv::Mat rgb;
+  cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
+  const unsigned id = UploadTexture(rgb, max_anisotropy_);
+  textures_.push_back(id);
+  marker_textures_[key] = id;
+  return id;
+}
+
+void GlScene::DrawMarker(const PlacedMarker& marker, const Eigen::Isometry3d& T_world_marker) {
+  const int square = options_.marker_texels;
+  const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
+  // The quad's half side: the black square's exactly, plus the quiet zone as the texture has it.
+  const double half = marker.side_m / 2 + quiet * marker.side_m / square;
+  const Eigen::Vector3d normal = -T_world_marker.linear().col(2);
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, MarkerTexture(marker));
+  // Lit at the corners: OpenGL clamps vertex colours to 1, so a marker under more light than
+  // makes white read full scale saturates at its paper's albedo.
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  // Drawn on its surface's plane: the polygon offset wins the depth test without moving it.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1.0f, -4.0f);
+  glBegin(GL_QUADS);
+  const double corners[4][2] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  for (const auto& c : corners) {
+    const Eigen::Vector3d p = T_world_marker * Eigen::Vector3d(c[0], c[1], 0.0);
+    Colour(Shade(Eigen::Vector3d::Ones(), p, normal));
+    // Texture row 0 is the bitmap's top row: marker y = -half.
+    glTexCoord2d((c[0] + half) / (2 * half), (c[1] + half) / (2 * half));
+    Vertex(p);
+  }
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glDisable(GL_TEXTURE_2D);
+}
+
+void GlScene::DrawBody(const RenderBody& body) {
+  const Eigen::Vector3d half = body.size_m / 2;
+  // Five faces (no bottom), each as (normal axis, sign) in the body frame.
+  const std::array<std::pair<int, double>, 5> faces = {
+      {{0, 1.0}, {0, -1.0}, {1, 1.0}, {1, -1.0}, {2, 1.0}}};
+  glBegin(GL_QUADS);
+  for (const auto& [axis, sign] : faces) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (const auto& [su, sv] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+      Eigen::Vector3d p;
+      p[axis] = sign * half[axis];
+      p[u] = su * half[u];
+      p[v] = sv * half[v];
+      p.z() += half.z();  // the frame's origin is on the bottom face
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = sign;
+      const Eigen::Vector3d q = body.T_world_body * p;
+      Colour(Shade(body.colour_rgb, q, body.T_world_body.linear() * n));
+      Vertex(q);
+    }
+  }
+  glEnd();
+  for (const auto& marker : body.markers) {
+    DrawMarker(marker, body.T_world_body * marker.T_world_marker);
+  }
+}
+
+cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
+                        std::span<const RenderBody> bodies) {
+  const int w = pinhole.width, h = pinhole.height;
+  MakeCurrent(w, h);
+  glViewport(0, 0, w, h);
+  // Camera-frame points straight to clip space with OpenCV's pixel centres: NDC x = 2 (u + 0.5)
+  // / w - 1. Image row v lands on framebuffer row v counted from the bottom, which OSMesa stores
+  // first, so the buffer reads top row first with no flip.
+  const double a = (kFar + kNear) / (kFar - kNear), b = -2.0 * kFar * kNear / (kFar - kNear);
+  Eigen::Matrix4d projection;
+  projection << 2 * pinhole.fx / w, 0, 2 * (pinhole.cx + 0.5) / w - 1, 0,  //
+      0, 2 * pinhole.fy / h, 2 * (pinhole.cy + 0.5) / h - 1, 0,            //
+      0, 0, a, b,                                                          //
+      0, 0, 1, 0;
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(projection.data());
+  const Eigen::Matrix4d view = T_world_camera.inverse().matrix();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(view.data());
+
+  const double background = world_.lighting.background;
+  glClearColor(static_cast<float>(background), static_cast<float>(background),
+               static_cast<float>(background), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_LIGHTING);
+  glShadeModel(GL_SMOOTH);
+  // The room's floor beyond the walls, as a backdrop under everything else.
+  glDisable(GL_DEPTH_TEST);
+  glBegin(GL_QUADS);
+  Colour(outside_floor_rgb_);
+  for (const auto& [x, y] : {std::pair{-50.0, -50.0}, {50.0, -50.0}, {50.0, 50.0}, {-50.0, 50.0}}) {
+    glVertex3d(x, y, 0.0);
+  }
+  glEnd();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glCallList(static_list_);
+  for (const RenderBody& body : bodies) DrawBody(body);
+  glFinish();
+  return cv::Mat(h, w, CV_8UC4, buffer_.data());
+}
+
+}  // namespace otslam::sim

@@ -1,0 +1,111 @@
+#include "sim/procedural_texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace otslam::sim {
+namespace {
+
+// splitmix64's finaliser: a well-mixed 64-bit hash.
+std::uint64_t Mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// Uniform in [0, 1) for an integer lattice point.
+double Hash(std::int64_t i, std::int64_t j, std::uint64_t seed) {
+  const std::uint64_t h = Mix(
+      seed ^ Mix(static_cast<std::uint64_t>(i) ^ Mix(static_cast<std::uint64_t>(j) + 0x51ed27ull)));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+double Fade(double t) { return t * t * (3.0 - 2.0 * t); }
+
+// Three octaves of value noise, in [0, 1].
+double Fractal(double x, double y, std::uint64_t seed) {
+  return (4.0 * ValueNoise(x, y, seed) + 2.0 * ValueNoise(2.03 * x, 2.03 * y, seed + 1) +
+          ValueNoise(4.07 * x, 4.07 * y, seed + 2)) /
+         7.0;
+}
+
+// Brightness factor of each pattern around 1; `c` is the texture's contrast.
+double Tiles(double a, double b, double side, double c, std::uint64_t seed) {
+  const double ia = std::floor(a / side), ib = std::floor(b / side);
+  const double grout = 0.004;  // m
+  const double ea = a - ia * side, eb = b - ib * side;
+  const bool in_grout = std::min({ea, eb, side - ea, side - eb}) < grout / 2;
+  const double tile =
+      1.0 + c * (Hash(static_cast<std::int64_t>(ia), static_cast<std::int64_t>(ib), seed) - 0.5);
+  const double mottle = 1.0 + c * (Fractal(a / 0.04, b / 0.04, seed + 7) - 0.5);
+  return (in_grout ? 0.7 : tile) * mottle;
+}
+
+double WoodGrain(double a, double b, double spacing, double c, std::uint64_t seed) {
+  // Grain lines run along a and waver slowly; stretched noise adds the fine streaks.
+  const double drift = 3.0 * spacing * Fractal(a / 0.5, b / 0.2, seed);
+  const double line = 0.5 + 0.5 * std::sin(2.0 * std::numbers::pi * (b + drift) / spacing);
+  const double streak = Fractal(a / 0.3, b / 0.002, seed + 3);
+  const double tone = Fractal(a / 0.8, b / 0.4, seed + 4);
+  return 1.0 + c * (0.8 * (line * line - 0.5) + 0.8 * (streak - 0.5) + 0.8 * (tone - 0.5));
+}
+
+double Planks(double a, double b, double width, double c, std::uint64_t seed) {
+  const double row = std::floor(b / width);
+  const std::int64_t r = static_cast<std::int64_t>(row);
+  const double length = 1.2;  // m, boards staggered per row
+  const double shifted = a + Hash(r, 17, seed) * length;
+  const double board = std::floor(shifted / length);
+  const double eb = b - row * width, ea = shifted - board * length;
+  if (std::min(eb, width - eb) < 0.0015 || std::min(ea, length - ea) < 0.0015) return 0.55;
+  const double tone = 1.0 + 1.2 * c * (Hash(r, static_cast<std::int64_t>(board), seed + 5) - 0.5);
+  return tone * WoodGrain(a, b, width / 9.0, 0.6 * c, seed + static_cast<std::uint64_t>(r));
+}
+
+double Cardboard(double a, double b, double flute, double c, std::uint64_t seed) {
+  const double ridges = 0.25 * std::sin(2.0 * std::numbers::pi * a / flute);
+  const double blotch = Fractal(a / 0.08, b / 0.08, seed) - 0.5;
+  const double speckle = Hash(static_cast<std::int64_t>(std::floor(a / 0.0015)),
+                              static_cast<std::int64_t>(std::floor(b / 0.0015)), seed + 9) -
+                         0.5;
+  return 1.0 + c * (ridges + 1.2 * blotch + 0.5 * speckle);
+}
+
+}  // namespace
+
+double ValueNoise(double x, double y, std::uint64_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
+  const double u = Fade(x - fx), v = Fade(y - fy);
+  const double a = Hash(i, j, seed), b = Hash(i + 1, j, seed);
+  const double c = Hash(i, j + 1, seed), d = Hash(i + 1, j + 1, seed);
+  return (a + (b - a) * u) * (1.0 - v) + (c + (d - c) * u) * v;
+}
+
+Eigen::Vector3d Albedo(const SurfaceTexture& texture, std::uint64_t seed,
+                       const Eigen::Vector2d& ab) {
+  const double a = ab.x(), b = ab.y(), s = texture.scale_m, c = texture.contrast;
+  double factor = 1.0;
+  switch (texture.pattern) {
+    case SurfaceTexture::Pattern::kPlain:
+      factor = 1.0 + 0.3 * c * (Fractal(a / 0.1, b / 0.1, seed) - 0.5);
+      break;
+    case SurfaceTexture::Pattern::kTiles:
+      factor = Tiles(a, b, s, c, seed);
+      break;
+    case SurfaceTexture::Pattern::kPlanks:
+      factor = Planks(a, b, s, c, seed);
+      break;
+    case SurfaceTexture::Pattern::kWood:
+      factor = WoodGrain(a, b, s, c, seed);
+      break;
+    case SurfaceTexture::Pattern::kCardboard:
+      factor = Cardboard(a, b, s, c, seed);
+      break;
+  }
+  return (texture.colour_rgb * factor).cwiseMax(0.0).cwiseMin(1.0);
+}
+
+}  // namespace otslam::sim

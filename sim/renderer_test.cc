@@ -1,0 +1,267 @@
+#include "sim/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/camera_mount.h"
+#include "sim/world_loader.h"
+
+namespace otslam::sim {
+namespace {
+
+const std::filesystem::path kArena =
+    std::filesystem::path(OTSLAM_SOURCE_DIR) / "worlds/thesis-arena.yaml";
+
+// Coarser baked textures than the default: the same geometry, a quarter of the set-up time.
+RendererOptions TestOptions() {
+  RendererOptions options = DefaultRendererOptions();
+  options.texel_m = 0.004;
+  return options;
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = new World(LoadWorld(kArena));
+    RendererOptions options = TestOptions();
+    options.noise_sigma = 0.0;  // edges measured without noise; noise has its own test
+    renderer_ = new Renderer(*world_, options);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete world_;
+  }
+  static const PlacedMarker& Marker(const std::string& name) {
+    for (const auto& m : world_->markers) {
+      if (m.name == name) return m;
+    }
+    ADD_FAILURE() << "no marker " << name;
+    return world_->markers.front();
+  }
+  static World* world_;
+  static Renderer* renderer_;
+};
+
+World* RendererTest::world_ = nullptr;
+Renderer* RendererTest::renderer_ = nullptr;
+
+struct EdgeFit {
+  double mean_px = 0.0;  // signed mean of measured minus predicted edge position
+  double max_abs_px = 0.0;
+  int samples = 0;
+};
+
+// Measures where the black square's four edges lie in `image`, scanning across each edge at
+// every pixel row (or column) along its middle 60 %, and compares with the edge predicted by
+// projecting the square's sides with CameraModel::Project (distortion included). The measured
+// edge is where the intensity crosses halfway between the square's black and the quiet zone's
+// white, interpolated between pixels. The square must lie well inside the image.
+EdgeFit FitSquareEdges(const cv::Mat& image, const camera::CameraModel& camera,
+                       const Eigen::Isometry3d& T_camera_marker, double side_m) {
+  const double h = side_m / 2;
+  const Eigen::Vector3d corners[4] = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+  const Eigen::Vector2d centre = camera.Project(T_camera_marker.translation());
+  EdgeFit fit;
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    std::vector<Eigen::Vector2d> curve;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = 0.2 + 0.6 * i / 400.0;
+      curve.push_back(
+          camera.Project(T_camera_marker * (corners[k] + t * (corners[(k + 1) % 4] - corners[k]))));
+    }
+    const Eigen::Vector2d span = curve.back() - curve.front();
+    const int across = std::abs(span.x()) > std::abs(span.y()) ? 1 : 0;  // coordinate to scan
+    const int along = 1 - across;
+    for (size_t i = 0; i + 1 < curve.size(); ++i) {
+      const double a = curve[i][along], b = curve[i + 1][along];
+      const double line = std::ceil(std::min(a, b));
+      if (line > std::max(a, b) || line == curve[i + 1][along]) continue;
+      const double s = (line - a) / (b - a);
+      const double predicted = curve[i][across] + s * (curve[i + 1][across] - curve[i][across]);
+      // Profile across the edge; `inward` points toward the black square.
+      const int inward = centre[across] > predicted ? 1 : -1;
+      const int base = static_cast<int>(std::lround(predicted));
+      const int limit = across == 0 ? image.cols : image.rows;
+      if (base - 6 < 0 || base + 6 >= limit) continue;  // the window would leave the image
+      auto at = [&](int offset) {
+        const int c = static_cast<int>(std::lround(predicted)) + inward * offset;
+        const int r = static_cast<int>(line);
+        return across == 0 ? static_cast<double>(image.at<std::uint8_t>(r, c))
+                           : static_cast<double>(image.at<std::uint8_t>(c, r));
+      };
+      // The black reference stays 3 px inside: marker 1's triangle tip is 18/255 of the side
+      // from its top edge.
+      const double mid = (at(-5) + at(3)) / 2;
+      for (int o = -5; o < 3; ++o) {
+        if (at(o) >= mid && at(o + 1) < mid) {
+          const double crossing = o + (at(o) - mid) / (at(o) - at(o + 1));
+          const double measured = std::lround(predicted) + inward * crossing;
+          const double error = measured - predicted;
+          sum += error;
+          fit.max_abs_px = std::max(fit.max_abs_px, std::abs(error));
+          ++fit.samples;
+          break;
+        }
+      }
+    }
+  }
+  fit.mean_px = fit.samples ? sum / fit.samples : NAN;
+  return fit;
+}
+
+TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  CameraMount mount = DefaultCameraMount();
+  mount.tilt_rad = 0.1;
+  struct View {
+    const char* marker;
+    geometry::Pose2 base;
+    double pan;
+  };
+  // P0 on the south wall, off to the right and high in the image where the lens distorts; the
+  // box marker O2 seen obliquely.
+  const View views[] = {{"P0", {0.45, 0.5, -std::numbers::pi / 2}, -0.1},
+                        {"O2", {0.75, 0.35, 0.85}, 0.0},
+                        {"P3", {1.45, 0.3, 0.0}, 0.0}};
+  std::mt19937_64 rng(1);
+  for (const View& view : views) {
+    const Eigen::Isometry3d T_world_camera = CameraPoseInWorld(view.base, view.pan, mount);
+    const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+    ASSERT_EQ(image.type(), CV_8UC1);
+    ASSERT_EQ(image.size(), cv::Size(640, 480));
+    const PlacedMarker& marker = Marker(view.marker);
+    const EdgeFit fit = FitSquareEdges(
+        image, camera, T_world_camera.inverse() * marker.T_world_marker, marker.side_m);
+    EXPECT_GT(fit.samples, 100) << view.marker;
+    EXPECT_LT(std::abs(fit.mean_px), 0.1) << view.marker;
+    EXPECT_LT(fit.max_abs_px, 0.3) << view.marker;
+  }
+}
+
+TEST_F(RendererTest, MarkersReadBlackOnWhite) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const Eigen::Isometry3d T_world_camera =
+      CameraPoseInWorld({1.45, 0.3, 0.0}, 0.0, DefaultCameraMount());
+  std::mt19937_64 rng(1);
+  const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+  const PlacedMarker& p3 = Marker("P3");
+  auto grey_at = [&](const Eigen::Vector3d& p_marker) {
+    const Eigen::Vector2d px =
+        camera.Project(T_world_camera.inverse() * p3.T_world_marker * p_marker);
+    return static_cast<int>(image.at<std::uint8_t>(static_cast<int>(std::lround(px.y())),
+                                                   static_cast<int>(std::lround(px.x()))));
+  };
+  const double h = p3.side_m / 2;
+  EXPECT_LT(grey_at({-0.6 * h, 0.6 * h, 0}), 40);                                    // black square
+  EXPECT_GT(grey_at({0, -h - p3.quiet_zone_m / 2, 0}), 150);                         // quiet zone
+  EXPECT_GT(grey_at({0, -h - p3.quiet_zone_m / 2, 0}), grey_at({0, -h - 0.06, 0}));  // vs wood
+}
+
+TEST_F(RendererTest, BodyMarkerSeenFromAbove) {
+  // The characterisation set-up: a camera 1 m above the floor looking straight down, the robot
+  // below it with marker 1 on its back.
+  const camera::CameraModel camera = camera::ThesisCamera();
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+  T_world_camera.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  T_world_camera.translation() = Eigen::Vector3d(1.0, 0.6, 1.0);
+  RenderBody robot;
+  robot.size_m = Eigen::Vector3d(0.22, 0.16, 0.1);
+  robot.T_world_body = geometry::Pose2{1.1, 0.55, 0.4}.ToIsometry3();
+  PlacedMarker back;
+  back.id = 1;
+  back.T_world_marker.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // z down, into it
+  back.T_world_marker.translation() = Eigen::Vector3d(0, 0, robot.size_m.z());
+  robot.markers.push_back(back);
+  std::mt19937_64 rng(1);
+  const cv::Mat image =
+      renderer_->RenderCamera(T_world_camera, camera, rng, std::span<const RenderBody>(&robot, 1));
+  const EdgeFit fit = FitSquareEdges(
+      image, camera, T_world_camera.inverse() * robot.T_world_body * back.T_world_marker,
+      back.side_m);
+  EXPECT_GT(fit.samples, 100);
+  EXPECT_LT(std::abs(fit.mean_px), 0.1);
+  EXPECT_LT(fit.max_abs_px, 0.3);
+}
+
+std::uint64_t Fnv1a(const cv::Mat& image) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (int r = 0; r < image.rows; ++r) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(r);
+    for (size_t i = 0; i < image.cols * image.elemSize(); ++i) {
+      hash = (hash ^ row[i]) * 1099511628211ull;
+    }
+  }
+  return hash;
+}
+
+TEST(Renderer, SameSeedSamePixelsOtherSeedOtherNoise) {
+  const World world = LoadWorld(kArena);
+  Renderer renderer(world, TestOptions());
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.2, DefaultCameraMount());
+  std::mt19937_64 a(7), b(7), c(8);
+  const cv::Mat first = renderer.RenderCamera(T, camera, a);
+  const cv::Mat again = renderer.RenderCamera(T, camera, b);
+  const cv::Mat other = renderer.RenderCamera(T, camera, c);
+  EXPECT_EQ(Fnv1a(first), Fnv1a(again));
+  EXPECT_NE(Fnv1a(first), Fnv1a(other));
+  // The noise has the requested size: the two seeds differ by noise only.
+  cv::Mat difference;
+  cv::subtract(first, other, difference, cv::noArray(), CV_32F);
+  cv::Scalar mean, sigma;
+  cv::meanStdDev(difference, mean, sigma);
+  EXPECT_NEAR(sigma[0], std::sqrt(2.0) * TestOptions().noise_sigma, 0.3);
+  // A second renderer of the same world gives the same pixels.
+  Renderer twin(world, TestOptions());
+  std::mt19937_64 d(7);
+  EXPECT_EQ(Fnv1a(twin.RenderCamera(T, camera, d)), Fnv1a(first));
+}
+
+TEST(Renderer, ColourOutputAndOtherCameraSizes) {
+  RendererOptions options = TestOptions();
+  options.colour = true;
+  options.supersampling = 1;
+  Renderer renderer(LoadWorld(kArena), options);
+  std::mt19937_64 rng(1);
+  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.0, DefaultCameraMount());
+  const cv::Mat photo = renderer.RenderCamera(T, camera::ThesisCamera().ScaledTo(320, 240), rng);
+  EXPECT_EQ(photo.type(), CV_8UC3);
+  EXPECT_EQ(photo.size(), cv::Size(320, 240));
+  // Wooden walls and cardboard are warmer than grey: red above blue on average.
+  const cv::Scalar mean = cv::mean(photo);
+  EXPECT_GT(mean[2], mean[0] + 5);
+}
+
+TEST(Renderer, TopDownShowsMarkersWhereTheyAre) {
+  const World world = LoadWorld(kArena);
+  const cv::Mat map = Renderer(world, TestOptions()).RenderTopDown(200.0);
+  ASSERT_EQ(map.type(), CV_8UC3);
+  // 2.0 m x 1.2 m plus a 0.25 m margin each side.
+  EXPECT_EQ(map.size(), cv::Size(500, 340));
+  // P0's bar on the south wall at (0.3, 0) is drawn in the wall-marker blue.
+  const cv::Vec3b p0 = map.at<cv::Vec3b>(340 - 50, 50 + 60);
+  EXPECT_GT(p0[0], 150);
+  EXPECT_LT(p0[2], 60);
+}
+
+TEST(RendererOptions, RejectsNonsense) {
+  EXPECT_TRUE(DefaultRendererOptions().IsValid(nullptr));
+  std::string why;
+  RendererOptions options = DefaultRendererOptions();
+  options.supersampling = 0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why, "supersampling must be 1 to 4");
+  options = DefaultRendererOptions();
+  options.vignetting = 1.5;
+  EXPECT_FALSE(options.IsValid(&why));
+  options = DefaultRendererOptions();
+  options.noise_sigma = NAN;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why, "options must be finite numbers");
+}
+
+}  // namespace
+}  // namespace otslam::sim
