@@ -14,3 +14,11 @@ pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 add_executable(detector_bench detector_bench.cc)
 target_link_libraries(detector_bench PRIVATE otslam_test_support opencv_aruco PkgConfig::APRILTAG)
 otslam_warnings(detector_bench)
+
+# Simulator: rendering.
+if(TARGET otslam_sim)
+  add_executable(render_bench render_bench.cc)
+  target_link_libraries(render_bench PRIVATE otslam_sim)
+  target_compile_definitions(render_bench PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  otslam_warnings(render_bench)
+endif()

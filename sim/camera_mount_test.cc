@@ -8,7 +8,9 @@ namespace otslam::sim {
 namespace {
 
 TEST(CameraMount, LevelCameraLooksAlongTheHeading) {
-  const CameraMount mount = DefaultCameraMount();
+  CameraMountModel mount;
+  mount.height_m = 0.13;
+  mount.forward_m = 0.06;
   const Eigen::Isometry3d T = CameraPoseInWorld({1.0, 0.5, std::numbers::pi / 2}, 0.0, mount);
   // Heading +y: the camera sits ahead of the base along +y and looks along +y, x_C to the east.
   EXPECT_TRUE(
@@ -19,10 +21,9 @@ TEST(CameraMount, LevelCameraLooksAlongTheHeading) {
 }
 
 TEST(CameraMount, PanTurnsLeftAndTiltLooksDown) {
-  CameraMount mount = DefaultCameraMount();
+  CameraMountModel mount;
   mount.forward_m = 0.0;
-  mount.tilt_rad = 0.2;
-  const Eigen::Isometry3d T = CameraPoseInWorld({0, 0, 0}, std::numbers::pi / 2, mount);
+  const Eigen::Isometry3d T = CameraPoseInWorld({0, 0, 0}, std::numbers::pi / 2, mount, 0.2);
   const Eigen::Vector3d forward = T.linear().col(2);
   EXPECT_NEAR(forward.y(), std::cos(0.2), 1e-12);   // panned left from +x to +y
   EXPECT_NEAR(forward.z(), -std::sin(0.2), 1e-12);  // and down

@@ -139,7 +139,8 @@ Eigen::Vector3d GlScene::Shade(const Eigen::Vector3d& albedo_rgb, const Eigen::V
 
 namespace {
 
-// Uploads an 8-bit RGB image as a mipmapped, anisotropically filtered texture.
+// Uploads an 8-bit RGB image as a mipmapped (trilinear) texture, anisotropically filtered up to
+// `anisotropy` samples (1: off).
 unsigned UploadTexture(const cv::Mat& rgb, float anisotropy) {
   GLuint id = 0;
   glGenTextures(1, &id);
@@ -194,7 +195,7 @@ void GlScene::BuildStaticScene() {
                                       cv::saturate_cast<std::uint8_t>(rgb.z())};
       }
     }
-    textures_.push_back(UploadTexture(texels, max_anisotropy_));
+    textures_.push_back(UploadTexture(texels, 1.0f));
     return textures_.back();
   };
   auto draw_patch = [&](const Patch& patch, unsigned texture) {
@@ -332,7 +333,8 @@ unsigned GlScene::MarkerTexture(const PlacedMarker& marker) {
   bitmap.convertTo(grey, CV_8U, kPaperAlbedo - kInkAlbedo, 255.0 * kInkAlbedo);
   cv::Mat rgb;
   cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
-  const unsigned id = UploadTexture(rgb, max_anisotropy_);
+  const unsigned id =
+      UploadTexture(rgb, std::min(max_anisotropy_, static_cast<float>(options_.marker_anisotropy)));
   textures_.push_back(id);
   marker_textures_[key] = id;
   return id;
@@ -421,18 +423,18 @@ cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::C
   glDisable(GL_CULL_FACE);
   glDisable(GL_LIGHTING);
   glShadeModel(GL_SMOOTH);
-  // The room's floor beyond the walls, as a backdrop under everything else.
-  glDisable(GL_DEPTH_TEST);
-  glBegin(GL_QUADS);
-  Colour(outside_floor_rgb_);
-  for (const auto& [x, y] : {std::pair{-50.0, -50.0}, {50.0, -50.0}, {50.0, 50.0}, {-50.0, 50.0}}) {
-    glVertex3d(x, y, 0.0);
-  }
-  glEnd();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glCallList(static_list_);
   for (const RenderBody& body : bodies) DrawBody(body);
+  // The room's floor beyond the walls, last and a millimetre down, so that the depth test
+  // discards it wherever the arena covers it (cheaper than drawing it first and overdrawing).
+  glBegin(GL_QUADS);
+  Colour(outside_floor_rgb_);
+  for (const auto& [x, y] : {std::pair{-50.0, -50.0}, {50.0, -50.0}, {50.0, 50.0}, {-50.0, 50.0}}) {
+    glVertex3d(x, y, -0.001);
+  }
+  glEnd();
   glFinish();
   return cv::Mat(h, w, CV_8UC4, buffer_.data());
 }

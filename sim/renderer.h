@@ -34,6 +34,9 @@ struct RendererOptions {
   double texel_m = 0.002;
   // The markers' black square in their textures, texels (mipmapped; 512 stays sharp at 10 cm).
   int marker_texels = 512;
+  // Anisotropic filtering of the marker textures, samples (1 = off: trilinear mipmapping only).
+  // Sharper markers at grazing angles; llvmpipe then spends about 2 ms more per 640x480 photo.
+  int marker_anisotropy = 1;
 
   bool IsValid(std::string* error) const;
 };

@@ -14,6 +14,11 @@ namespace {
 const std::filesystem::path kArena =
     std::filesystem::path(OTSLAM_SOURCE_DIR) / "worlds/thesis-arena.yaml";
 
+// The K0073's camera as robots/k0073.yaml mounts it.
+CameraMountModel Mount() {
+  return LoadRobotModel(std::filesystem::path(OTSLAM_SOURCE_DIR) / "robots/k0073.yaml").camera;
+}
+
 // Coarser baked textures than the default: the same geometry, a quarter of the set-up time.
 RendererOptions TestOptions() {
   RendererOptions options = DefaultRendererOptions();
@@ -114,8 +119,7 @@ EdgeFit FitSquareEdges(const cv::Mat& image, const camera::CameraModel& camera,
 
 TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
   const camera::CameraModel camera = camera::ThesisCamera();
-  CameraMount mount = DefaultCameraMount();
-  mount.tilt_rad = 0.1;
+  const CameraMountModel mount = Mount();
   struct View {
     const char* marker;
     geometry::Pose2 base;
@@ -128,7 +132,7 @@ TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
                         {"P3", {1.45, 0.3, 0.0}, 0.0}};
   std::mt19937_64 rng(1);
   for (const View& view : views) {
-    const Eigen::Isometry3d T_world_camera = CameraPoseInWorld(view.base, view.pan, mount);
+    const Eigen::Isometry3d T_world_camera = CameraPoseInWorld(view.base, view.pan, mount, 0.1);
     const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
     ASSERT_EQ(image.type(), CV_8UC1);
     ASSERT_EQ(image.size(), cv::Size(640, 480));
@@ -143,8 +147,7 @@ TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
 
 TEST_F(RendererTest, MarkersReadBlackOnWhite) {
   const camera::CameraModel camera = camera::ThesisCamera();
-  const Eigen::Isometry3d T_world_camera =
-      CameraPoseInWorld({1.45, 0.3, 0.0}, 0.0, DefaultCameraMount());
+  const Eigen::Isometry3d T_world_camera = CameraPoseInWorld({1.45, 0.3, 0.0}, 0.0, Mount());
   std::mt19937_64 rng(1);
   const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
   const PlacedMarker& p3 = Marker("P3");
@@ -201,7 +204,7 @@ TEST(Renderer, SameSeedSamePixelsOtherSeedOtherNoise) {
   const World world = LoadWorld(kArena);
   Renderer renderer(world, TestOptions());
   const camera::CameraModel camera = camera::ThesisCamera();
-  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.2, DefaultCameraMount());
+  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.2, Mount());
   std::mt19937_64 a(7), b(7), c(8);
   const cv::Mat first = renderer.RenderCamera(T, camera, a);
   const cv::Mat again = renderer.RenderCamera(T, camera, b);
@@ -226,7 +229,7 @@ TEST(Renderer, ColourOutputAndOtherCameraSizes) {
   options.supersampling = 1;
   Renderer renderer(LoadWorld(kArena), options);
   std::mt19937_64 rng(1);
-  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.0, DefaultCameraMount());
+  const Eigen::Isometry3d T = CameraPoseInWorld({0.3, 0.3, 0.0}, 0.0, Mount());
   const cv::Mat photo = renderer.RenderCamera(T, camera::ThesisCamera().ScaledTo(320, 240), rng);
   EXPECT_EQ(photo.type(), CV_8UC3);
   EXPECT_EQ(photo.size(), cv::Size(320, 240));

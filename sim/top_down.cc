@@ -99,6 +99,15 @@ cv::Mat DrawTopDown(const World& world, double pixels_per_metre) {
                 std::max(2, static_cast<int>(std::lround(2 * world.walls.thickness_m / px))));
   }
   canvas.Polygon(inner, cv::Scalar(222, 232, 238));
+  // The grid, drawn on a copy and kept only on the floor.
+  cv::Mat floor_mask = cv::Mat::zeros(canvas.image().size(), CV_8U);
+  {
+    std::vector<cv::Point> fixed;
+    for (const auto& p : inner) fixed.push_back(canvas.Fixed(p));
+    cv::fillPoly(floor_mask, std::vector<std::vector<cv::Point>>{fixed}, cv::Scalar(255),
+                 cv::LINE_8, kShift);
+  }
+  const cv::Mat before_grid = canvas.image().clone();
   for (int pass = 0; pass < 2; ++pass) {  // 10 cm lines, then the half-metre ones over them
     const double step = pass == 0 ? 0.1 : 0.5;
     const cv::Scalar colour = pass == 0 ? cv::Scalar(205, 210, 212) : cv::Scalar(160, 165, 170);
@@ -109,6 +118,7 @@ cv::Mat DrawTopDown(const World& world, double pixels_per_metre) {
       canvas.Line({lo.x(), y}, {hi.x(), y}, colour, 1);
     }
   }
+  before_grid.copyTo(canvas.image(), ~floor_mask);
   // Grid labels along the bottom and the left, every half metre.
   for (double x = std::ceil(lo.x() / 0.5) * 0.5; x <= hi.x() + 1e-9; x += 0.5) {
     canvas.Text(Metres(x), {x, lo.y() - 0.06}, font, cv::Scalar(90, 90, 90));
@@ -146,7 +156,7 @@ cv::Mat DrawTopDown(const World& world, double pixels_per_metre) {
   canvas.Text("y", {-0.03, 0.23}, font, cv::Scalar(0, 160, 0));
   const Eigen::Vector2d bar(hi.x() - 0.5, lo.y() - 0.16);
   canvas.Line(bar, bar + Eigen::Vector2d(0.5, 0), cv::Scalar(0, 0, 0), 3);
-  canvas.Text("0.5 m", bar + Eigen::Vector2d(0.25, -0.05), font, cv::Scalar(0, 0, 0));
+  canvas.Text("0.5 m", bar - Eigen::Vector2d(0.15, 0), font, cv::Scalar(0, 0, 0));
   // Title and legend along the top.
   canvas.Text(world.name + "   markers: ID 1 blue, 2 red, 3 green, 4 magenta",
               {(lo.x() + hi.x()) / 2, hi.y() + 0.15}, font, cv::Scalar(40, 40, 40));

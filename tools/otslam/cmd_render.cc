@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "sim/camera_mount.h"
 #include "sim/renderer.h"
+#include "sim/robot_model.h"
 #include "sim/world_loader.h"
 #include "tools/otslam/commands.h"
 
@@ -20,7 +21,8 @@ struct RenderArgs {
   std::string world;
   std::string pose;
   double pan_rad = 0.0;
-  double camera_height_m = sim::DefaultCameraMount().height_m;
+  std::string robot;
+  double camera_height_m = 0.0;  // 0: the robot model's
   std::string calib;
   bool top = false;
   double pixels_per_metre = 400.0;
@@ -69,8 +71,9 @@ int Run(const RenderArgs& args) {
   }
   const camera::CameraModel camera =
       args.calib.empty() ? camera::ThesisCamera() : camera::LoadCameraModel(args.calib);
-  sim::CameraMount mount = sim::DefaultCameraMount();
-  mount.height_m = args.camera_height_m;
+  sim::CameraMountModel mount =
+      args.robot.empty() ? sim::RobotModel{}.camera : sim::LoadRobotModel(args.robot).camera;
+  if (args.camera_height_m > 0.0) mount.height_m = args.camera_height_m;
   const Eigen::Isometry3d T_world_camera = sim::CameraPoseInWorld(pose, args.pan_rad, mount);
   std::mt19937_64 rng(args.seed);
   const cv::Mat photo = sim::Renderer(world, options).RenderCamera(T_world_camera, camera, rng);
@@ -95,8 +98,12 @@ void AddRenderCommand(CLI::App& app, Context& context) {
   auto* top = sub->add_flag("--top", args->top, "Draw the world from above (ground truth)");
   pose->excludes(top);
   sub->add_option("--pan", args->pan_rad, "Camera pan, radians (positive turns left)")->needs(pose);
+  sub->add_option("--robot", args->robot,
+                  "Robot model file for the camera mount (robots/k0073.yaml; default: the "
+                  "built-in robot model)")
+      ->needs(pose);
   sub->add_option("--camera-height", args->camera_height_m,
-                  "Camera height above the floor, metres (default: sim::DefaultCameraMount)")
+                  "Camera height above the floor, metres (default: the robot model's)")
       ->check(CLI::PositiveNumber)
       ->needs(pose);
   sub->add_option("--calib", args->calib,
