@@ -15,6 +15,9 @@ add_executable(otslam
   # Simulator.
 
   # Mission.
+  otslam/cmd_run.cc
+  otslam/scenario_run.cc
+  otslam/run_truth.cc
 
   # Robot servers.
   otslam/cmd_robotd.cc

@@ -38,6 +38,7 @@ void AddRenderCommand(CLI::App& app, Context& context);
 // Simulator: motion characterisation and fitting.
 
 // Mission: scenario runs.
+void AddRunCommand(CLI::App& app, Context& context);
 
 // Robot servers.
 void AddRobotdCommand(CLI::App& app, Context& context);

@@ -39,6 +39,7 @@ int Main(int argc, char** argv) {
   // Simulator: motion characterisation and fitting.
 
   // Mission: scenario runs.
+  AddRunCommand(app, context);
 
   // Robot servers.
   AddRobotdCommand(app, context);
