@@ -28,6 +28,10 @@ evasion:
   turn_deg: 90
   look_pan_deg: 90
 
+# Camera pan to verify (section 3.7.6): a marker seen for the first time is photographed again
+# with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
+verify: {max_per_stop: 2}
+
 # Ultrasonic check (state C_c; section 9): evade below 30 cm.
 ultrasonic: {threshold_m: 0.30, before_every_advance: true}
 

@@ -57,7 +57,7 @@ bool ExploreOptions::IsValid(std::string* error) const {
 ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   ExploreOptions o;
   config.ExpectOnlyKeys({"camera_mount", "reference", "orientation_adjust", "lateral_adjust",
-                         "evasion", "ultrasonic", "advance", "turn", "localise", "end"});
+                         "evasion", "verify", "ultrasonic", "advance", "turn", "localise", "end"});
   if (auto f = config.Optional("camera_mount")) {
     f->ExpectOnlyKeys({"forward_m", "left_m", "height_m", "pan_axis_forward_m", "tilt_deg"});
     localise::CameraMount& m = o.camera_mount;
@@ -95,6 +95,10 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.evasion_turn_rad = DegreesOr(*f, "turn_deg", o.evasion_turn_rad);
     if (auto look = f->Optional("look_pan_deg"))
       o.evasion_look_pan_rad = look->Number(-90, 90) * kDeg;
+  }
+  if (auto f = config.Optional("verify")) {
+    f->ExpectOnlyKeys({"max_per_stop"});
+    if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
   }
   if (auto f = config.Optional("ultrasonic")) {
     f->ExpectOnlyKeys({"threshold_m", "before_every_advance"});

@@ -40,6 +40,10 @@ struct ExploreOptions {
   // disables the look.
   double evasion_look_pan_rad = M_PI / 2.0;
 
+  // Camera pan to verify (section 3.7.6): markers the map sees for the first time are
+  // photographed again, the camera panned toward them, at most this many per stop.
+  int verify_max_per_stop = 2;
+
   // Ultrasonic check (section 3.5.3, state C_c; section 9).
   double ultrasonic_threshold_m = 0.30;
   bool ultrasonic_before_every_advance = true;

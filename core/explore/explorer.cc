@@ -75,7 +75,7 @@ ExploreSummary Explorer::Run() {
         Localise(photo_);
         break;
       case State::kH:
-        UpdateMap();
+        ok = UpdateMap();
         break;
       case State::kI:
         ok = LateralAdjust();
@@ -177,9 +177,33 @@ bool Explorer::TakePhoto(Facts& facts) {
   return true;
 }
 
-void Explorer::Emit(const PhotoRecord& photo) {
+std::vector<size_t> Explorer::Emit(const PhotoRecord& photo) {
   if (&photo == &photo_) photo_emitted_ = true;
-  sink_(photo);
+  return sink_(photo);
+}
+
+bool Explorer::PanTo(double angle_rad, const char* why) {
+  const hal::PanRange range = robot_.pan().Range();
+  hal::Status status = robot_.pan().SetAngle(std::clamp(angle_rad, range.min_rad, range.max_rad));
+  return status.ok() || Fail(why, status);
+}
+
+bool Explorer::Verify(const PhotoRecord& photo, const std::vector<size_t>& detections) {
+  if (!photo.localised() || detections.empty() || options_.verify_max_per_stop == 0) return true;
+  const int count = std::min<int>(options_.verify_max_per_stop, detections.size());
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d& t = photo.detections[detections[k]].T_camera_marker.translation();
+    // Pan so the marker sits on the optical axis (camera x is to the right).
+    if (!PanTo(photo.pan_rad + std::atan2(-t.x(), t.z()), "camera pan to verify")) return false;
+    PhotoRecord check;
+    if (!Capture(photo.state, robot_.pan().Angle(), check)) return false;
+    LOG_INFO("explore: " << StateName(photo.state) << ": photo " << check.number << " verifies "
+                         << "marker " << photo.detections[detections[k]].id << " of photo "
+                         << photo.number);
+    Localise(check);
+    Emit(check);
+  }
+  return PanTo(photo.pan_rad, "camera pan back");
 }
 
 bool Explorer::CheckRange(Facts& facts) {
@@ -203,9 +227,22 @@ Eigen::Vector3d Explorer::InBase(const markers::MarkerDetection& detection) cons
 void Explorer::CheckOrientation(Facts& facts) {
   if (!photo_.reference || photo_.pan_rad != 0.0) return;
   const double error = localise::FacingError(photo_.detections[*photo_.reference].T_camera_marker);
-  if (std::abs(error) <= options_.orientation_deadband_rad) return;
+  if (error_before_adjust_) {
+    // What the last turn really did, from the photos either side of it: the robot's turns
+    // differ from Table 3.3 with the battery and the floor.
+    const double turned = std::abs(*error_before_adjust_ - error);
+    const double table = options_.turn_table.AmountFor(options_.orientation_turn_s);
+    if (turned < 3.0 * table) measured_turn_rad_ = turned;
+    error_before_adjust_.reset();
+  }
+  // Bang-bang that never makes things worse: a turn of `step` only reduces the error when the
+  // error exceeds half the step, so the robot does not swing across the dead band for ever.
+  const double step =
+      measured_turn_rad_.value_or(options_.turn_table.AmountFor(options_.orientation_turn_s));
+  if (std::abs(error) <= std::max(options_.orientation_deadband_rad, 0.5 * step)) return;
   facts.orientation_adjust = true;
   orientation_turn_sign_ = error > 0.0 ? -1 : +1;  // positive error: turn right
+  pending_error_ = error;
   LOG_INFO("explore: C_e: reference turned by " << error * kDeg << " deg: adjust");
 }
 
@@ -259,52 +296,53 @@ void Explorer::Localise(PhotoRecord& photo) {
                                            mount, photo.pan_rad);
     LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
   }
-  const std::optional<Eigen::Isometry3d> predicted = PredictedCamera(photo.pan_rad);
   photo.source = PoseSource::kNone;
+  // A candidate pose is accepted when it puts the robot within the gate of where dead reckoning
+  // says it is. Only the position is gated: timed turns are the least repeatable motion, and a
+  // marker mistaken for another of the same ID puts the robot a marker spacing away.
+  const auto miss = [&](const Eigen::Isometry3d& T_map_camera) {
+    if (!predicted_base_) return 0.0;
+    const geometry::Pose2 base = localise::BasePose(T_map_camera, mount, photo.pan_rad);
+    return std::hypot(base.x - predicted_base_->x, base.y - predicted_base_->y);
+  };
   if (T_map_origin_) {
-    // Eq. 3.4 when a wall marker lies where the origin is expected; before any prediction
-    // (the photo that chose the origin) the reference is the origin.
+    // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
+    // the origin) only the reference can.
     double best = options_.origin_gate_m;
     for (size_t i = 0; i < photo.detections.size(); ++i) {
       const markers::MarkerDetection& d = photo.detections[i];
       if (d.id != options_.reference.wall_marker_id) continue;
-      double miss = 0.0;
-      if (predicted) {
-        miss = ((*predicted * d.T_camera_marker).translation() - T_map_origin_->translation())
-                   .head<2>()
-                   .norm();
-      } else if (photo.reference != i) {
-        continue;
-      }
-      if (miss < best || (!predicted && miss <= best)) {
-        best = miss;
+      if (!predicted_base_ && photo.reference != i) continue;
+      const Eigen::Isometry3d candidate =
+          localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
+      const double m = miss(candidate);
+      if (m < best) {
+        best = m;
         photo.source = PoseSource::kOrigin;
-        photo.T_map_camera = localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
+        photo.T_map_camera = candidate;
       }
     }
   }
-  if (photo.source == PoseSource::kNone && last_localised_ && predicted) {
-    // Eq. 3.5-3.6 through the nearest marker that matches one of the last localised photo.
-    double best_distance = std::numeric_limits<double>::infinity();
+  if (photo.source == PoseSource::kNone && last_localised_ && predicted_base_) {
+    // Eq. 3.5-3.6 through the marker pairing (same ID) that best agrees with dead reckoning.
+    double best = options_.match_gate_m;
     for (const markers::MarkerDetection& now : photo.detections) {
-      const Eigen::Vector3d where = (*predicted * now.T_camera_marker).translation();
       for (const markers::MarkerDetection& before : last_localised_->detections) {
         if (before.id != now.id) continue;
-        const Eigen::Vector3d was =
-            (last_localised_->T_map_camera * before.T_camera_marker).translation();
-        const double distance = localise::FloorDistance(now.T_camera_marker);
-        if ((where - was).head<2>().norm() < options_.match_gate_m && distance < best_distance) {
-          best_distance = distance;
+        const Eigen::Isometry3d candidate = localise::ChainThroughMarker(
+            last_localised_->T_map_camera, before.T_camera_marker, now.T_camera_marker);
+        const double m = miss(candidate);
+        if (m < best) {
+          best = m;
           photo.source = PoseSource::kChained;
-          photo.T_map_camera = localise::ChainThroughMarker(
-              last_localised_->T_map_camera, before.T_camera_marker, now.T_camera_marker);
+          photo.T_map_camera = candidate;
         }
       }
     }
   }
-  if (photo.source == PoseSource::kNone && predicted) {
+  if (photo.source == PoseSource::kNone && predicted_base_) {
     photo.source = moved_since_localised_ ? PoseSource::kPredicted : PoseSource::kSameStop;
-    photo.T_map_camera = *predicted;
+    photo.T_map_camera = *PredictedCamera(photo.pan_rad);
   }
   if (!photo.localised()) {
     LOG_WARNING("explore: C_g: photo " << photo.number << " could not be localised");
@@ -322,7 +360,10 @@ void Explorer::Localise(PhotoRecord& photo) {
                                   << PoseSourceName(photo.source) << ")");
 }
 
-void Explorer::UpdateMap() { Emit(photo_); }
+bool Explorer::UpdateMap() {
+  const PhotoRecord photo = photo_;
+  return Verify(photo, Emit(photo_));
+}
 
 bool Explorer::CheckAhead(Facts& facts) {
   if (photo_.reference && photo_.pan_rad == 0.0) {
@@ -347,6 +388,7 @@ bool Explorer::CheckAhead(Facts& facts) {
 }
 
 bool Explorer::Drive(hal::Motion motion, double seconds) {
+  error_before_adjust_.reset();
   hal::Status status = robot_.drive().Run(motion, hal::Seconds(seconds));
   if (!status.ok()) return Fail(std::string("motion ") + hal::MotionName(motion), status);
   moved_since_localised_ = true;
@@ -357,6 +399,7 @@ bool Explorer::OrientationAdjust() {
   const hal::Motion turn =
       orientation_turn_sign_ > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
   if (!Drive(turn, options_.orientation_turn_s)) return false;
+  error_before_adjust_ = pending_error_;
   if (predicted_base_) {
     predicted_base_ =
         *predicted_base_ *
@@ -410,16 +453,11 @@ bool Explorer::Evade() {
   // Camera pan to verify (section 3.7.6): look where the robot will face after the turn, from
   // where it stands, so the next photo shares markers with this one.
   if (options_.evasion_look_pan_rad != 0.0 && predicted_base_) {
-    const hal::PanRange range = robot_.pan().Range();
-    const double look = std::clamp(options_.evasion_look_pan_rad, range.min_rad, range.max_rad);
-    hal::Status pan = robot_.pan().SetAngle(look);
-    if (!pan.ok()) return Fail("C_m (camera pan)", pan);
+    if (!PanTo(options_.evasion_look_pan_rad, "C_m (camera pan)")) return false;
     PhotoRecord look_photo;
-    if (!Capture(State::kM, look, look_photo)) return false;
+    if (!Capture(State::kM, robot_.pan().Angle(), look_photo)) return false;
     Localise(look_photo);
-    Emit(look_photo);
-    pan = robot_.pan().SetAngle(0.0);
-    if (!pan.ok()) return Fail("C_m (camera pan)", pan);
+    if (!Verify(look_photo, Emit(look_photo)) || !PanTo(0.0, "C_m (camera pan)")) return false;
   }
   for (int arc = 0; arc < options_.evasion_arcs; ++arc) {
     if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s)) return false;

@@ -55,8 +55,10 @@ class Explorer {
  public:
   using Detector = std::function<std::vector<markers::MarkerDetection>(const cv::Mat& image)>;
   // Receives every photo once its processing ends (localised or not); the map adds the
-  // localised ones and saves itself.
-  using PhotoSink = std::function<void(const PhotoRecord& photo)>;
+  // localised ones and saves itself. It answers which of the photo's detections are markers
+  // seen for the first time, which the explorer then verifies with a second photo, the camera
+  // panned toward them (section 3.7.6), so that they can be confirmed.
+  using PhotoSink = std::function<std::vector<size_t>(const PhotoRecord& photo)>;
 
   // Precondition: options.IsValid().
   Explorer(hal::Robot& robot, Detector detect, PhotoSink sink, ExploreOptions options);
@@ -82,7 +84,7 @@ class Explorer {
   void CheckOrientation(Facts& facts);
   void CheckLateral(Facts& facts);
   void Localise(PhotoRecord& photo);
-  void UpdateMap();
+  bool UpdateMap();
   bool CheckAhead(Facts& facts);
   bool OrientationAdjust();
   bool LateralAdjust();
@@ -92,7 +94,9 @@ class Explorer {
   bool Capture(State state, double pan_rad, PhotoRecord& photo);
   bool Drive(hal::Motion motion, double seconds);
   bool Fail(const std::string& what, const hal::Status& status);
-  void Emit(const PhotoRecord& photo);
+  std::vector<size_t> Emit(const PhotoRecord& photo);
+  bool Verify(const PhotoRecord& photo, const std::vector<size_t>& detections);
+  bool PanTo(double angle_rad, const char* why);
   std::optional<std::string> EndReason() const;
   Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
   std::optional<Eigen::Isometry3d> PredictedCamera(double pan_rad) const;
@@ -116,8 +120,11 @@ class Explorer {
   std::optional<PhotoRecord> last_localised_;
   std::optional<geometry::Pose2> predicted_base_;  // dead reckoning since the last localisation
   std::optional<Eigen::Isometry3d> T_map_origin_;
-  int lateral_turn_sign_ = 0;      // +1: step to the left, -1: to the right
-  int orientation_turn_sign_ = 0;  // +1: turn left, -1: turn right
+  int lateral_turn_sign_ = 0;                  // +1: step to the left, -1: to the right
+  int orientation_turn_sign_ = 0;              // +1: turn left, -1: turn right
+  double pending_error_ = 0.0;                 // the facing error the adjust answers
+  std::optional<double> error_before_adjust_;  // set right after an adjust, until the next motion
+  std::optional<double> measured_turn_rad_;    // what one adjust turn did, last measured
 };
 
 }  // namespace otslam::explore

@@ -133,6 +133,7 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
       [&](const cv::Mat& image) { return markers::DetectMarkers(image, camera, detector_options); },
       [&](const explore::PhotoRecord& p) {
         photos.push_back(p);
+        std::vector<map::Association> associations;
         if (p.localised()) {
           map::PhotoRecord record;
           record.number = p.number;
@@ -141,15 +142,20 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
           record.turns = p.evasions;
           record.detections = p.detections;
           if (the_map.HasOrigin()) {
-            the_map.AddPhoto(std::move(record));
+            associations = the_map.AddPhoto(std::move(record));
           } else if (p.reference) {
-            the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.reference));
+            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.reference));
           }
         }
         the_map.set_client_state(
             {{"scenario", scenario.name}, {"last_photo", p.number}, {"evasions", p.evasions}});
         map::SaveMap(map_file, the_map);
         progress.Show(p.evasions, p.number, p.stamp_s, explore::PoseSourceName(p.source));
+        std::vector<size_t> first_seen;
+        for (const map::Association& a : associations) {
+          if (a.kind == map::Association::Kind::kCandidate) first_seen.push_back(a.detection);
+        }
+        return first_seen;
       },
       scenario.explore);
   if (resumed && the_map.HasOrigin()) {
