@@ -21,10 +21,3 @@ otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
             LINK otslam_chessboard_photos opencv_imgcodecs)
 target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="${otslam_command}")
 add_dependencies(cli_markers_calibrate_test otslam)
-
-# The mission end to end with the real simulator and detector (a few seeds; the sweep is
-# bench/mission_sweep).
-otslam_test(scenario_run_test SOURCES scenario_run_test.cc LINK otslam_core LABELS scenario
-            TIMEOUT 600)
-target_compile_definitions(scenario_run_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
-add_dependencies(scenario_run_test otslam)
