@@ -8,6 +8,7 @@
 #include "core/camera/camera_model.h"
 #include "core/explore/explorer.h"
 #include "core/io/atomic_file.h"
+#include "core/localise/localise.h"
 #include "core/map/map.h"
 #include "core/map/map_file.h"
 #include "core/markers/detector.h"
@@ -93,7 +94,7 @@ std::optional<Eigen::Isometry3d> WorldFromMap(const GroundTruth& truth,
   if (photo == photos.end()) return std::nullopt;  // chosen before a resume: not in this run
   const geometry::Pose2 robot = mission::Interpolate(truth.trajectory, photo->stamp_s);
   const Eigen::Isometry3d camera =
-      map::MapFromCamera(robot, the_map.options().mount, photo->pan_rad);
+      localise::CameraPose(robot, the_map.options().mount, photo->pan_rad);
   const std::optional<size_t> origin = mission::IdentifyOrigin(truth.markers, the_map.Origin().id,
                                                                camera, first.T_camera_marker, 0.3);
   if (!origin) return std::nullopt;
