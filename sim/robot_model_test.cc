@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "core/io/input_error.h"
@@ -96,8 +95,10 @@ TEST(RobotModel, MissingFileAndMissingFieldsAreNamed) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.yaml"));
     EXPECT_THAT(e.what(), HasSubstr("cannot open"));
   }
-  const std::string text =
-      std::regex_replace(DefaultText(), std::regex("  stall_force_n: .*\n"), "");
+  std::string text = DefaultText();
+  const size_t line = text.find("  stall_force_n: ");
+  ASSERT_NE(line, std::string::npos);
+  text.erase(line, text.find('\n', line) + 1 - line);
   try {
     ParseRobotModel(text, "short.yaml");
     FAIL();
