@@ -21,4 +21,11 @@ if(TARGET otslam_sim)
   target_link_libraries(render_bench PRIVATE otslam_sim)
   target_compile_definitions(render_bench PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   otslam_warnings(render_bench)
+
+# Simulator speed: physics steps per second and a scripted 2-minute drive with photos.
+if(TARGET otslam_sim)
+  add_executable(sim_bench sim_bench.cc)
+  target_link_libraries(sim_bench PRIVATE otslam_sim)
+  target_compile_definitions(sim_bench PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  otslam_warnings(sim_bench)
 endif()

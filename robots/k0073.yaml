@@ -1,3 +1,8 @@
+# Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's
+# timing tables (Tables 3.3-3.5, sim/data/thesis_motion_tables.csv) and its battery
+# observation, starting from an earlier fit of this file (2000 evaluations from the first
+# hand-set model). Fields: robots/README.md.
+# Bar with 20 runs per row: 15 of 30 rows.
 name: UCTRONICS K0073
 chassis:
   length_m: 0.23
@@ -11,24 +16,25 @@ wheels:
   front_right: [0.065, -0.072]
   rear_right: [-0.065, -0.072]
 motor:
-  no_load_speed_mps: 1.25
-  stall_force_n: 14
-  reflected_mass_kg: 0.1
-  gear_friction_n: 1.5
-  release_brake: 1.0
-  driver_drop_v: 3.3
+  no_load_speed_mps: 1.6913
+  stall_force_n: 3.54821
+  reflected_mass_kg: 0.00580367
+  gear_friction_n: 0.533785
+  release_brake: 0.765089
+  driver_drop_v: 0.830365
   stall_current_a: 1.5
 friction:
-  longitudinal: 1.0
-  lateral: 0.36
-  slip_smoothing_mps: 0.02
+  longitudinal: 3
+  lateral: 0.366905
+  slip_smoothing_mps: 0.389308
 variation:
-  duration_sd_s: 0.015
-  side_speed_sd: 0.03
+  duration_sd_s: 0.0132876
+  common_speed_sd: 0.0170036
+  side_speed_sd: 0.0196646
 battery:
   full_v: 8.4
   empty_v: 6
-  nominal_level: 0.55
+  nominal_level: 0.566956
   low_level: 0.08
   capacity_ah: 2
   idle_current_a: 0.5

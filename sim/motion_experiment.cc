@@ -9,10 +9,16 @@
 
 namespace otslam::sim {
 
+double TurnDegrees(MotionKind kind, double yaw_change_rad) {
+  double deg = geometry::WrapAngle(yaw_change_rad) * 180.0 / std::numbers::pi;
+  if (kind != MotionKind::kStraight && deg < -90.0) deg += 360.0;
+  return deg;
+}
+
 MotionMeasure MeasureFromPoses(MotionKind kind, const geometry::Pose2& before,
                                const geometry::Pose2& after, const Eigen::Vector2d& marker_in_b) {
   MotionMeasure m;
-  m.deg = geometry::WrapAngle(after.yaw - before.yaw) * 180.0 / std::numbers::pi;
+  m.deg = TurnDegrees(kind, after.yaw - before.yaw);
   if (kind == MotionKind::kStraight) {
     m.cm = 100.0 * std::hypot(after.x - before.x, after.y - before.y);
   } else {

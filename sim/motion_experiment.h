@@ -19,6 +19,9 @@ struct MotionMeasure {
   double cm = 0.0;
 };
 
+// A heading change in degrees as the tables count it: turns and arcs go left, so they read in
+// [-90, 270) (a 1 s turn passes 180 degrees); straight runs in (-180, 180].
+double TurnDegrees(MotionKind kind, double yaw_change_rad);
 // From the robot's poses before and after a run, and where on the robot the marker sits (B).
 MotionMeasure MeasureFromPoses(MotionKind kind, const geometry::Pose2& before,
                                const geometry::Pose2& after, const Eigen::Vector2d& marker_in_b);

@@ -69,9 +69,10 @@ bool RobotModel::IsValid(std::string* error) const {
   if (!(friction.longitudinal > 0 && friction.lateral > 0 && friction.slip_smoothing_mps > 0)) {
     return fail("friction coefficients and the slip smoothing must be positive");
   }
-  if (!(variation.duration_sd_s >= 0 && variation.side_speed_sd >= 0 &&
+  if (!(variation.duration_sd_s >= 0 && variation.common_speed_sd >= 0 &&
+        variation.common_speed_sd < 0.5 && variation.side_speed_sd >= 0 &&
         variation.side_speed_sd < 0.5)) {
-    return fail("variation: sds must be >= 0 and the side speed sd below 0.5");
+    return fail("variation: sds must be >= 0 and the speed sds below 0.5");
   }
   const BatteryModel& b = battery;
   if (!(b.empty_v > motor.driver_drop_v && b.full_v > b.empty_v)) {
@@ -145,8 +146,10 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   m.friction.lateral = friction.Required("lateral").Number(0.01, 3.0);
   m.friction.slip_smoothing_mps = friction.Required("slip_smoothing_mps").Number(1e-4, 0.5);
 
-  const auto variation = Section(root, "variation", {"duration_sd_s", "side_speed_sd"});
+  const auto variation =
+      Section(root, "variation", {"duration_sd_s", "common_speed_sd", "side_speed_sd"});
   m.variation.duration_sd_s = variation.Required("duration_sd_s").Number(0.0, 0.2);
+  m.variation.common_speed_sd = variation.Required("common_speed_sd").Number(0.0, 0.49);
   m.variation.side_speed_sd = variation.Required("side_speed_sd").Number(0.0, 0.49);
 
   const auto battery =
@@ -242,6 +245,7 @@ std::string RobotModelToYaml(const RobotModel& m, const std::string& header) {
     << "  slip_smoothing_mps: " << m.friction.slip_smoothing_mps << "\n";
   o << "variation:\n"
     << "  duration_sd_s: " << m.variation.duration_sd_s << "\n"
+    << "  common_speed_sd: " << m.variation.common_speed_sd << "\n"
     << "  side_speed_sd: " << m.variation.side_speed_sd << "\n";
   o << "battery:\n"
     << "  full_v: " << m.battery.full_v << "\n"

@@ -48,8 +48,9 @@ struct FrictionModel {
 
 // Random variation drawn once per drive command.
 struct VariationModel {
-  double duration_sd_s = 0.01;  // the Pi's timing: motors run for t + N(0, sd)
-  double side_speed_sd = 0.03;  // relative, each side independently
+  double duration_sd_s = 0.01;    // the Pi's timing: motors run for t + N(0, sd)
+  double common_speed_sd = 0.02;  // relative, both sides together (supply, PWM timing)
+  double side_speed_sd = 0.03;    // relative, each side independently
 };
 
 struct BatteryModel {

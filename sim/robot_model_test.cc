@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -57,8 +58,11 @@ TEST(RobotModel, WritesWhatItReads) {
 
 // Each broken file is named with its line and field, and says what was expected.
 TEST(RobotModel, BrokenFilesNameTheFieldAndLine) {
+  const std::string text = DefaultText();
+  const int mass_line = 1 + std::count(text.begin(), text.begin() + text.find("mass_kg:"), '\n');
   EXPECT_THAT(ErrorWith("mass_kg: 1.1", "mass_kg: -1"),
-              HasSubstr("broken.yaml:6: field 'chassis.mass_kg': expected a positive number"));
+              HasSubstr("broken.yaml:" + std::to_string(mass_line) +
+                        ": field 'chassis.mass_kg': expected a positive number"));
   EXPECT_THAT(ErrorWith("mass_kg: 1.1", "mass_kg: .nan"),
               HasSubstr("field 'chassis.mass_kg': expected a finite number"));
   EXPECT_THAT(ErrorWith("  lateral:", "  latteral:"),

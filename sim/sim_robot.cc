@@ -98,8 +98,9 @@ hal::Status SimRobot::Run(hal::Motion motion, hal::Duration duration) {
   // every later random number.
   std::normal_distribution<double> unit(0.0, 1.0);
   const double jitter = model_.variation.duration_sd_s * unit(rng_);
-  const double left_factor = 1.0 + model_.variation.side_speed_sd * unit(rng_);
-  const double right_factor = 1.0 + model_.variation.side_speed_sd * unit(rng_);
+  const double common = 1.0 + model_.variation.common_speed_sd * unit(rng_);
+  const double left_factor = common * (1.0 + model_.variation.side_speed_sd * unit(rng_));
+  const double right_factor = common * (1.0 + model_.variation.side_speed_sd * unit(rng_));
   const SideDirections dir = DirectionsOf(motion);
   const double duty = model_.drive.primitive_duty;
   physics_.SetDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);

@@ -36,6 +36,7 @@ void AddCalibrateCommand(CLI::App& app, Context& context);
 void AddRenderCommand(CLI::App& app, Context& context);
 
 // Simulator: motion characterisation and fitting.
+void AddFitMotionCommand(CLI::App& app, Context& context);
 
 // Mission: scenario runs.
 void AddRunCommand(CLI::App& app, Context& context);

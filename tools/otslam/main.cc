@@ -37,6 +37,9 @@ int Main(int argc, char** argv) {
 #endif
 
   // Simulator: motion characterisation and fitting.
+#ifdef OTSLAM_HAVE_SIM
+  AddFitMotionCommand(app, context);
+#endif
 
   // Mission: scenario runs.
   AddRunCommand(app, context);

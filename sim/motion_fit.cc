@@ -1,0 +1,219 @@
+#include "sim/motion_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/motion_experiment.h"
+#include "sim/nelder_mead.h"
+
+namespace otslam::sim {
+namespace {
+
+double Logit(double p) { return std::log(p / (1.0 - p)); }
+double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+RobotModel Quiet(RobotModel model) {
+  model.variation = {0.0, 0.0, 0.0};
+  return model;
+}
+
+// The means stage's parameters, in an unconstrained space.
+std::vector<double> EncodeMeans(const RobotModel& m) {
+  return {std::log(m.motor.no_load_speed_mps),
+          std::log(m.motor.stall_force_n),
+          std::log(m.motor.reflected_mass_kg),
+          Logit(std::clamp(m.motor.gear_friction_n / m.motor.stall_force_n, 0.01, 0.9)),
+          Logit(std::clamp(m.motor.release_brake, 0.01, 0.99)),
+          std::log(m.friction.longitudinal),
+          std::log(m.friction.lateral),
+          std::log(m.friction.slip_smoothing_mps)};
+}
+
+RobotModel DecodeMeans(RobotModel m, const std::vector<double>& x) {
+  m.motor.no_load_speed_mps = std::exp(x[0]);
+  m.motor.stall_force_n = std::exp(x[1]);
+  m.motor.reflected_mass_kg = std::clamp(std::exp(x[2]), 0.005, 5.0);
+  m.motor.gear_friction_n = m.motor.stall_force_n * std::min(Logistic(x[3]), 0.95);
+  m.motor.release_brake = Logistic(x[4]);
+  m.friction.longitudinal = std::clamp(std::exp(x[5]), 0.05, 3.0);
+  m.friction.lateral = std::clamp(std::exp(x[6]), 0.05, 3.0);
+  m.friction.slip_smoothing_mps = std::clamp(std::exp(x[7]), 0.005, 0.5);
+  return m;
+}
+
+double Quantity(MotionKind kind, const MotionMeasure& m) {
+  return kind == MotionKind::kStraight ? m.cm : m.deg;
+}
+
+// Stage 2: predicted sd of each row from its sensitivities to the duration and to each side's
+// speed, fitted to the measured sds.
+struct RowSensitivity {
+  double d_duration = 0.0;  // quantity per second of extra motor time
+  double d_common = 0.0;    // quantity per relative speed of both sides together
+  double d_sides2 = 0.0;    // sum of squared sensitivities to the two sides' relative speed
+  double measured_sd = 0.0;
+};
+
+std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle_s) {
+  const RobotModel quiet = Quiet(model);
+  constexpr double kDt = 0.01, kDs = 0.05;
+  std::vector<RowSensitivity> rows;
+  for (MotionKind kind : kMotionKinds) {
+    for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(kind)].rows) {
+      auto q = [&](const RunDeviation& d) {
+        return Quantity(kind, SimulateRun(quiet, kind, row.t_s, d, settle_s));
+      };
+      RowSensitivity s;
+      s.d_duration = (q({kDt, 1, 1}) - q({-kDt, 1, 1})) / (2 * kDt);
+      const double dl = (q({0, 1 + kDs, 1}) - q({0, 1 - kDs, 1})) / (2 * kDs);
+      const double dr = (q({0, 1, 1 + kDs}) - q({0, 1, 1 - kDs})) / (2 * kDs);
+      s.d_sides2 = dl * dl + dr * dr;
+      s.d_common = (q({0, 1 + kDs, 1 + kDs}) - q({0, 1 - kDs, 1 - kDs})) / (2 * kDs);
+      s.measured_sd = BarQuantityOf(kind, row).sd;
+      rows.push_back(s);
+    }
+  }
+  return rows;
+}
+
+// Stage 3: the 0.5 s turn's mean angle with the supply scaled by `factor`.
+double TurnAngleAt(const RobotModel& model, double factor, double settle_s) {
+  RobotModel scaled = Quiet(model);
+  scaled.drive.primitive_duty = std::min(1.0, model.drive.primitive_duty * factor);
+  return SimulateRun(scaled, MotionKind::kTurn, 0.5, {}, settle_s).deg;
+}
+
+// The supply factor at which a 0.5 s turn reaches `target_deg` (bisection; the angle grows with
+// the supply).
+double FactorForTurn(const RobotModel& model, double target_deg, double settle_s) {
+  double lo = 0.2, hi = 1.0 / model.drive.primitive_duty;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = (lo + hi) / 2;
+    (TurnAngleAt(model, mid, settle_s) < target_deg ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+const MotionRow& TurnRow(double t_s) {
+  for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(MotionKind::kTurn)].rows) {
+    if (std::abs(row.t_s - t_s) < 1e-9) return row;
+  }
+  return ThesisMotionTables()[0].rows.front();
+}
+
+}  // namespace
+
+double MotionMeanCost(const RobotModel& model, double settle_s) {
+  const RobotModel quiet = Quiet(model);
+  double cost = 0.0;
+  for (MotionKind kind : kMotionKinds) {
+    for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(kind)].rows) {
+      MotionRow simulated;
+      const MotionMeasure m = SimulateRun(quiet, kind, row.t_s, {}, settle_s);
+      simulated.deg_mean = m.deg;
+      simulated.cm_mean = m.cm;
+      const double tolerance = CheckBar(kind, row, simulated).mean_tolerance;
+      const double e =
+          std::abs(BarQuantityOf(kind, simulated).mean - BarQuantityOf(kind, row).mean) / tolerance;
+      const double beyond = std::max(0.0, e - 0.8);
+      cost += e * e + 20.0 * beyond * beyond;
+    }
+  }
+  return cost;
+}
+
+RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& options,
+                          MotionFitReport* report) {
+  std::ostringstream log;
+  log.precision(4);
+  RobotModel model = start;
+
+  // 1. Means.
+  const double before = MotionMeanCost(model, options.settle_s);
+  // Nelder-Mead stalls on this piecewise-smooth cost; restarting from the best point with a
+  // fresh simplex is the usual cure.
+  NelderMeadOptions nm;
+  nm.initial_step = 0.15;
+  std::vector<double> means_x = EncodeMeans(model);
+  double best_cost = before;
+  int evaluations = 0;
+  for (int restart = 0; restart < 4 && evaluations < options.max_evaluations; ++restart) {
+    nm.max_evaluations = (options.max_evaluations - evaluations) / (4 - restart);
+    const NelderMeadResult means = MinimizeNelderMead(
+        [&](const std::vector<double>& candidate_x) {
+          const RobotModel candidate = DecodeMeans(model, candidate_x);
+          return candidate.IsValid(nullptr) ? MotionMeanCost(candidate, options.settle_s) : 1e12;
+        },
+        means_x, nm);
+    evaluations += means.evaluations;
+    if (means.cost < best_cost) {
+      best_cost = means.cost;
+      means_x = means.x;
+    }
+    log << "means, round " << restart + 1 << ": cost " << means.cost << " after " << evaluations
+        << " evaluations\n";
+  }
+  model = DecodeMeans(model, means_x);
+  log << "means: cost " << before << " -> " << best_cost << " over 30 rows\n";
+
+  // 2. Spread.
+  const std::vector<RowSensitivity> rows = Sensitivities(model, options.settle_s);
+  auto spread_cost = [&](const std::vector<double>& x) {
+    const double sd_t = std::exp(x[0]), sd_c = std::exp(x[1]), sd_s = std::exp(x[2]);
+    double cost = 0.0;
+    for (const RowSensitivity& r : rows) {
+      const double predicted =
+          std::sqrt(r.d_duration * r.d_duration * sd_t * sd_t +
+                    r.d_common * r.d_common * sd_c * sd_c + r.d_sides2 * sd_s * sd_s);
+      const double e = std::log(std::max(predicted, 1e-9) / r.measured_sd);
+      cost += e * e;
+    }
+    return cost;
+  };
+  NelderMeadOptions nm2;
+  nm2.initial_step = 0.5;
+  nm2.max_evaluations = 300;
+  const NelderMeadResult spread =
+      MinimizeNelderMead(spread_cost,
+                         {std::log(std::max(start.variation.duration_sd_s, 1e-3)),
+                          std::log(std::max(start.variation.common_speed_sd, 1e-3)),
+                          std::log(std::max(start.variation.side_speed_sd, 1e-3))},
+                         nm2);
+  model.variation.duration_sd_s = std::min(0.2, std::exp(spread.x[0]));
+  model.variation.common_speed_sd = std::min(0.49, std::exp(spread.x[1]));
+  model.variation.side_speed_sd = std::min(0.49, std::exp(spread.x[2]));
+  log << "spread: duration sd " << model.variation.duration_sd_s << " s, side speed sd "
+      << model.variation.side_speed_sd << ", common speed sd " << model.variation.common_speed_sd
+      << " (log-ratio cost " << spread.cost << ")\n";
+
+  // 3. Battery.
+  MotionFitReport local;
+  MotionFitReport& out = report ? *report : local;
+  out.full_factor = FactorForTurn(model, TurnRow(0.6).deg_mean, options.settle_s);
+  out.low_factor = FactorForTurn(model, TurnRow(0.4).deg_mean, options.settle_s);
+  BatteryModel& b = model.battery;
+  const double v_low = b.empty_v + (b.full_v - b.empty_v) * b.low_level;
+  const double span = (b.full_v - v_low) / (out.full_factor - out.low_factor);  // V_nom - drop
+  const double drop = b.full_v - out.full_factor * span;
+  const double nominal_level = (drop + span - b.empty_v) / (b.full_v - b.empty_v);
+  RobotModel with_battery = model;
+  with_battery.motor.driver_drop_v = drop;
+  with_battery.battery.nominal_level = nominal_level;
+  out.battery_ok = out.full_factor > out.low_factor && with_battery.IsValid(nullptr);
+  if (out.battery_ok) model = with_battery;
+  log << "battery: a 0.5 s turn matches the 0.6 s row at supply x" << out.full_factor
+      << " and the 0.4 s row at x" << out.low_factor << "; "
+      << (out.battery_ok ? "driver drop " + std::to_string(drop) + " V, nominal level " +
+                               std::to_string(nominal_level)
+                         : std::string("no physical drop and nominal level fit; kept"))
+      << "\n";
+
+  out.mean_cost_before = before;
+  out.mean_cost_after = MotionMeanCost(model, options.settle_s);
+  out.evaluations = evaluations;
+  out.log = log.str();
+  return model;
+}
+
+}  // namespace otslam::sim

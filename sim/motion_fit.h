@@ -1,0 +1,41 @@
+// `otslam fit-motion`: tunes a robot model's motor, friction and variation parameters until the
+// simulated motion characterisation (on ground truth) matches the thesis's Tables 3.3-3.5, and
+// its battery parameters until the thesis's battery observation holds (full charge: a 0.5 s turn
+// like the 0.6 s row; nearly flat: like the 0.4 s row). Three stages:
+//   1. means: Nelder-Mead over the motor and friction parameters on runs without variation;
+//   2. spread: the duration and side-speed sds from each row's sensitivities (finite
+//      differences), matched to the measured sds on a log scale;
+//   3. battery: the supply factors that move a 0.5 s turn onto the 0.6 s and 0.4 s rows, solved
+//      for the motor driver's voltage drop and the nominal state of charge.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sim/robot_model.h"
+
+namespace otslam::sim {
+
+struct MotionFitOptions {
+  int max_evaluations = 400;  // of the means' cost (each simulates every table row once)
+  double settle_s = 0.5;
+};
+
+struct MotionFitReport {
+  double mean_cost_before = 0.0;
+  double mean_cost_after = 0.0;
+  int evaluations = 0;
+  double full_factor = 0.0;  // supply factor at full charge that matches the 0.6 s row
+  double low_factor = 0.0;   // ... and when nearly flat, the 0.4 s row
+  bool battery_ok = false;   // false: the battery stage found no physical solution (kept as is)
+  std::string log;           // what each stage did, for people
+};
+
+// The cost the means stage minimises: the sum over rows of (error / bar tolerance)^2, plus a
+// steep penalty beyond 0.8 of the tolerance, for a model without random variation.
+double MotionMeanCost(const RobotModel& model, double settle_s);
+
+RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& options,
+                          MotionFitReport* report);
+
+}  // namespace otslam::sim
