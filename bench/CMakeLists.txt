@@ -21,6 +21,7 @@ if(TARGET otslam_sim)
   target_link_libraries(render_bench PRIVATE otslam_sim)
   target_compile_definitions(render_bench PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   otslam_warnings(render_bench)
+endif()
 
 # Simulator speed: physics steps per second and a scripted 2-minute drive with photos.
 if(TARGET otslam_sim)
