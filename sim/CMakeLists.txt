@@ -26,9 +26,9 @@ configure_file(motion_tables_data.cc.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc @ONLY)
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc
                square_room.cc motion_tables.cc motion_experiment.cc sim_config.cc
-               nelder_mead.cc motion_fit.cc
+               nelder_mead.cc motion_fit.cc fixed_camera.cc camera_characterization.cc
                ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
-            sim_config_test.cc motion_tables_test.cc LINK otslam_sim)
+            sim_config_test.cc motion_tables_test.cc sim_camera_test.cc LINK otslam_sim)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)

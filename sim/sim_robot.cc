@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+
+#include "sim/camera_mount.h"
 
 namespace otslam::sim {
 SideDirections DirectionsOf(hal::Motion motion) {
@@ -37,7 +40,7 @@ bool SimOptions::IsValid(std::string* error) const {
     return fail("the battery level must be at most 1");
   }
   if (!(trajectory_period_s > 0.0)) return fail("the trajectory period must be positive");
-  return camera.IsValid(error);
+  return camera.IsValid(error) && renderer.IsValid(error);
 }
 
 SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
@@ -142,15 +145,7 @@ hal::PanRange SimRobot::Range() const {
 }
 
 Eigen::Isometry3d SimRobot::CameraPose() const {
-  Eigen::Isometry3d T_robot_pan = Eigen::Isometry3d::Identity();
-  T_robot_pan.translation() = Eigen::Vector3d(model_.camera.forward_m, 0.0, model_.camera.height_m);
-  T_robot_pan.linear() = Eigen::AngleAxisd(truth_.pan_rad, Eigen::Vector3d::UnitZ()).matrix();
-  // docs/conventions.md: z_C = x_P, x_C = -y_P, y_C = -z_P (columns: C's axes in P).
-  Eigen::Matrix3d R_pan_camera;
-  R_pan_camera << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  Eigen::Isometry3d T_pan_camera = Eigen::Isometry3d::Identity();
-  T_pan_camera.linear() = R_pan_camera;
-  return truth_.pose.ToIsometry3() * T_robot_pan * T_pan_camera;
+  return CameraPoseInWorld(truth_.pose, truth_.pan_rad, model_.camera);
 }
 
 void SimRobot::PlaceRobot(const geometry::Pose2& pose) {
@@ -159,8 +154,49 @@ void SimRobot::PlaceRobot(const geometry::Pose2& pose) {
   Sample();
 }
 
+RenderBody SimRobot::Body() const {
+  RenderBody body;
+  body.size_m = {model_.chassis.length_m, model_.chassis.width_m, model_.chassis.height_m};
+  body.T_world_body = truth_.pose.ToIsometry3();
+  PlacedMarker marker;
+  marker.id = model_.back_marker.id;
+  marker.side_m = model_.back_marker.side_m;
+  marker.quiet_zone_m = model_.back_marker.quiet_zone_m;
+  marker.surface = "robot top";
+  marker.name = "back";
+  // On the top face, z into the body (down), y toward the robot's back, x = y cross z (right).
+  Eigen::Matrix3d R_body_marker;
+  R_body_marker << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  marker.T_world_marker.linear() = R_body_marker;
+  marker.T_world_marker.translation() = Eigen::Vector3d(
+      model_.back_marker.position_m.x(), model_.back_marker.position_m.y(), body.size_m.z());
+  body.markers.push_back(marker);
+  return body;
+}
+
+cv::Mat SimRobot::RenderView(const Eigen::Isometry3d& T_world_camera,
+                             const camera::CameraModel& camera, bool with_robot) {
+  if (!renderer_) renderer_ = std::make_unique<Renderer>(truth_.world, options_.renderer);
+  std::vector<RenderBody> bodies;
+  if (with_robot) bodies.push_back(Body());
+  return renderer_->RenderCamera(T_world_camera, camera, rng_, bodies);
+}
+
 hal::Result<hal::Photo> SimRobot::Capture() {
-  return hal::Status(hal::StatusCode::kUnavailable, "camera: the renderer is not built yet");
+  // Rendered at the middle of the exposure, where the photo's stamp is.
+  const hal::Duration half = hal::Seconds(model_.camera.photo_time_s / 2);
+  if (hal::Status waited = WaitFor(half); !waited.ok()) return waited;
+  hal::Photo photo;
+  try {
+    photo.image = RenderView(CameraPose(), options_.camera, false);
+  } catch (const std::runtime_error& e) {
+    return hal::Status(hal::StatusCode::kDeviceError, std::string("camera: ") + e.what());
+  }
+  photo.stamp = now_;
+  photo.number = ++photos_taken_;
+  Sample();
+  if (hal::Status waited = WaitFor(half); !waited.ok()) return waited;
+  return photo;
 }
 
 hal::Result<hal::RangeReading> SimRobot::Measure() {

@@ -17,6 +17,7 @@
 #include "core/geometry/pose2.h"
 #include "hal/robot.h"
 #include "sim/battery.h"
+#include "sim/renderer.h"
 #include "sim/robot_model.h"
 #include "sim/skid_steer.h"
 #include "sim/world.h"
@@ -37,6 +38,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   double trajectory_period_s = 0.1;                     // ground-truth samples between events
   camera::CameraModel camera = camera::ThesisCamera();  // the robot's camera (true intrinsics)
+  RendererOptions renderer = DefaultRendererOptions();  // sensor effects of every photo
 
   bool IsValid(std::string* error) const;
 };
@@ -91,6 +93,13 @@ class SimRobot : public hal::Robot,
   // Puts the robot at `pose`, at rest: the thesis's "put the robot back by hand" between
   // characterisation runs. Recorded in the trajectory.
   void PlaceRobot(const geometry::Pose2& pose);
+  // The robot as other cameras see it: its chassis box with the back marker on top.
+  RenderBody Body() const;
+  // A photo of the world from any camera (the overhead camera of the characterisation), with
+  // the robot's body in it or not. Draws noise from the robot's generator; costs no robot time.
+  // Throws std::runtime_error when OSMesa is unusable.
+  cv::Mat RenderView(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& camera,
+                     bool with_robot);
   // Physics steps taken so far.
   std::int64_t steps() const { return steps_; }
 
@@ -125,6 +134,7 @@ class SimRobot : public hal::Robot,
   hal::Timestamp next_sample_{};
   std::int64_t steps_ = 0;
   int photos_taken_ = 0;
+  std::unique_ptr<Renderer> renderer_;  // made at the first photo
 };
 
 }  // namespace otslam::sim

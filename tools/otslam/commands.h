@@ -37,6 +37,7 @@ void AddRenderCommand(CLI::App& app, Context& context);
 
 // Simulator: motion characterisation and fitting.
 void AddFitMotionCommand(CLI::App& app, Context& context);
+void AddCharacterizeCommand(CLI::App& app, Context& context);
 
 // Mission: scenario runs.
 void AddRunCommand(CLI::App& app, Context& context);

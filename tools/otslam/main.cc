@@ -39,6 +39,7 @@ int Main(int argc, char** argv) {
   // Simulator: motion characterisation and fitting.
 #ifdef OTSLAM_HAVE_SIM
   AddFitMotionCommand(app, context);
+  AddCharacterizeCommand(app, context);
 #endif
 
   // Mission: scenario runs.
