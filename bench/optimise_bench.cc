@@ -43,12 +43,14 @@ Errors PositionErrors(const otslam::map::SyntheticScene& scene, const otslam::ma
 void Run(const char* name, const SceneOptions& options, int repeat, const char* reference) {
   const auto scene = otslam::map::MakeScene(options);
   const auto map = otslam::map::BuildMap(scene);
-  for (int method = 0; method < 2; ++method) {
+  for (int method = 0; method < 3; ++method) {
     std::vector<double> seconds;
     otslam::optimise::OptimisedMap result;
     for (int i = 0; i < repeat; ++i) {
-      result = method == 0 ? otslam::optimise::OptimiseJoint(map, options.camera)
-                           : otslam::optimise::OptimiseThesis(map, options.camera);
+      otslam::optimise::JointOptions joint;
+      joint.compute_uncertainty = method == 0;
+      result = method == 2 ? otslam::optimise::OptimiseThesis(map, options.camera)
+                           : otslam::optimise::OptimiseJoint(map, options.camera, joint);
       seconds.push_back(result.summary.seconds);
     }
     std::sort(seconds.begin(), seconds.end());
@@ -57,9 +59,9 @@ void Run(const char* name, const SceneOptions& options, int repeat, const char* 
     std::printf(
         "| %s | %s | %d | %d | %d | %.2f ms | %d | %.2f -> %.3f (map %.3f) | %.1f / %.1f cm | "
         "%s | %s |\n",
-        name, s.method.c_str(), s.markers, s.images, s.observations,
+        name, method == 1 ? "joint, no covariance" : s.method.c_str(), s.markers, s.images, s.observations,
         seconds[seconds.size() / 2] * 1e3, s.iterations, s.rms_initial_px, s.rms_final_px,
-        s.rms_final_map_px, e.rms * 100, e.max * 100, method == 0 ? reference : "-",
+        s.rms_final_map_px, e.rms * 100, e.max * 100, method < 2 ? reference : "-",
         s.termination.c_str());
   }
 }
@@ -87,6 +89,12 @@ int main(int argc, char** argv) {
     o.boxes = false;
     o.photos = 5000;
     o.path_offset_m = 0.7;
+    // A random walk over 5000 photos would drift beyond any association gate; the large problem
+    // starts instead from independent pose errors (1 cm, 0.6 degrees).
+    o.drift_xy_m = 0.0;
+    o.drift_yaw_rad = 0.0;
+    o.pose_noise_xy_m = 0.01;
+    o.pose_noise_yaw_rad = 0.01;
     Run("large loop", o, std::min(repeat, 2), "1.6 s, 19 it");
   }
   return 0;

@@ -202,7 +202,10 @@ SyntheticScene MakeScene(const SceneOptions& options) {
           drift * geometry::Pose2{options.drift_xy_m * unit(rng), options.drift_xy_m * unit(rng),
                                   options.drift_yaw_rad * unit(rng)};
     }
-    photo.robot = robot * drift;
+    photo.robot = robot * drift *
+                  geometry::Pose2{options.pose_noise_xy_m * unit(rng),
+                                  options.pose_noise_xy_m * unit(rng),
+                                  options.pose_noise_yaw_rad * unit(rng)};
     if (sees_origin && options.reset_at_origin) {
       const int index =
           static_cast<int>(std::find(best_seen.begin(), best_seen.end(), 0) - best_seen.begin());

@@ -27,6 +27,8 @@ struct SceneOptions {
   double pixel_noise_px = 0.5;
   double drift_xy_m = 0.004;  // per photo, standard deviation of the estimate's random walk
   double drift_yaw_rad = 0.004;
+  double pose_noise_xy_m = 0.0;  // independent per-photo error on top of the drift
+  double pose_noise_yaw_rad = 0.0;
   bool reset_at_origin = true;  // localisation snaps to the origin when it is in view
   double max_distance_m = 1.8;  // beyond this a marker is not detected
   double min_distance_m = 0.25;
