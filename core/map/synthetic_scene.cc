@@ -202,10 +202,13 @@ SyntheticScene MakeScene(const SceneOptions& options) {
           drift * geometry::Pose2{options.drift_xy_m * unit(rng), options.drift_xy_m * unit(rng),
                                   options.drift_yaw_rad * unit(rng)};
     }
-    photo.robot = robot * drift *
-                  geometry::Pose2{options.pose_noise_xy_m * unit(rng),
-                                  options.pose_noise_xy_m * unit(rng),
-                                  options.pose_noise_yaw_rad * unit(rng)};
+    photo.robot = robot * drift;
+    // Drawn only when asked for, so scenes without it keep their random sequence.
+    if (options.pose_noise_xy_m > 0.0 || options.pose_noise_yaw_rad > 0.0) {
+      photo.robot = photo.robot * geometry::Pose2{options.pose_noise_xy_m * unit(rng),
+                                                  options.pose_noise_xy_m * unit(rng),
+                                                  options.pose_noise_yaw_rad * unit(rng)};
+    }
     if (sees_origin && options.reset_at_origin) {
       const int index =
           static_cast<int>(std::find(best_seen.begin(), best_seen.end(), 0) - best_seen.begin());
