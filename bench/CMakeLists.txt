@@ -12,7 +12,8 @@ otslam_warnings(optimise_bench)
 find_package(OpenCV 4 REQUIRED COMPONENTS aruco)
 pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 add_executable(detector_bench detector_bench.cc)
-target_link_libraries(detector_bench PRIVATE otslam_test_support opencv_aruco PkgConfig::APRILTAG)
+target_link_libraries(detector_bench PRIVATE otslam_test_support opencv_aruco opencv_imgcodecs
+                      PkgConfig::APRILTAG)
 otslam_warnings(detector_bench)
 
 # Simulator: rendering.

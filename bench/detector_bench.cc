@@ -3,9 +3,11 @@
 // each, the same poses for every detector (only the printed bitmaps differ), one thread.
 // Prints median and p90 milliseconds per frame, detection rate, corner RMS and our time as a
 // ratio to each peer. Run by hand; the README quotes its output with this command:
-//   build/release/bench/detector_bench [--frames 200] [--seed 1]
+//   build/release/bench/detector_bench [--frames 200] [--seed 1] [--repeat 3]
 // With --quality it measures the quality bars on our detector instead, with the full
-// counts (the ctest suite detector_quality_test runs the same sweeps on fewer photos).
+// counts (the ctest suite detector_quality_test runs the same sweeps on fewer photos); with
+// --dump FOLDER it also writes each missed marker (and each with a point error above 0.3 px at
+// noise 2) cut out of its photo, enlarged, and prints what it was.
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
@@ -14,9 +16,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <opencv2/aruco.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -31,6 +35,14 @@ namespace {
 using namespace otslam;
 using Clock = std::chrono::steady_clock;
 
+// This thread's CPU time, milliseconds: unlike wall time, not inflated by other processes
+// sharing the core (the machine this runs on is shared).
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 // A detected quadrilateral from any detector: its ID and the square's four corners (OpenCV
 // pixel-centre convention).
 struct Quad {
@@ -43,7 +55,7 @@ struct Peer {
   std::vector<std::shared_ptr<const test_support::MarkerArt>> art;  // by marker slot 0..5
   std::vector<int> ids;                                             // what each slot should read
   std::function<std::vector<Quad>(const cv::Mat&)> detect;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;  // per frame: wall and this thread's CPU time, least of repeats
   int truth = 0, found = 0, wrong = 0, false_positives = 0;
   double corner_sq = 0.0;
   int corners = 0;
@@ -110,14 +122,44 @@ std::vector<Quad> OurQuads(const std::vector<markers::MarkerDetection>& found) {
 
 }  // namespace
 
-int Quality(const camera::CameraModel& camera, int frames, uint32_t seed) {
-  const auto rate = test_support::DetectionSweep(camera, frames, -1.0, seed);
+// Writes each case's marker, cut out of the photo with its quiet zone and enlarged 4x, to
+// `folder`/NAME-K.png, and prints a line about it.
+test_support::SweepObserver CaseWriter(const std::string& folder, const std::string& name) {
+  if (folder.empty()) return nullptr;
+  auto count = std::make_shared<int>(0);
+  return [=](const test_support::SweepCase& c) {
+    cv::Rect2d box(c.truth.centre_px.x(), c.truth.centre_px.y(), 0, 0);
+    for (const auto& p : c.truth.square_corners) box |= cv::Rect2d(p.x(), p.y(), 1, 1);
+    const double pad = 0.4 * c.truth.side_px;
+    const cv::Rect roi = cv::Rect(cv::Point(box.x - pad, box.y - pad),
+                                  cv::Point(box.br().x + pad, box.br().y + pad)) &
+                         cv::Rect(0, 0, c.image.cols, c.image.rows);
+    cv::Mat big;
+    cv::resize(c.image(roi), big, cv::Size(), 4, 4, cv::INTER_NEAREST);
+    const std::string file = folder + "/" + name + "-" + std::to_string((*count)++) + ".png";
+    cv::imwrite(file, big);
+    std::printf("  %s: id %d side %.1f px tilt %.1f deg at (%.0f, %.0f): ", file.c_str(),
+                c.truth.placed.id, c.truth.side_px, c.truth.tilt_rad * 180 / M_PI,
+                c.truth.centre_px.x(), c.truth.centre_px.y());
+    if (!c.detected) std::printf("missed\n");
+    if (c.detected) {
+      std::printf("point errors px");
+      for (double e : c.point_error_px) std::printf(" %.2f", e);
+      std::printf("\n");
+    }
+  };
+}
+
+int Quality(const camera::CameraModel& camera, int frames, uint32_t seed, const std::string& dump) {
+  const auto rate =
+      test_support::DetectionSweep(camera, frames, -1.0, seed, CaseWriter(dump, "rate"), 1e9);
   std::printf(
       "detection: %d of %d markers >= 40 px (tilt <= 60 deg, noise 2-5) = %.4f; wrong IDs %d; "
       "false positives %d\n",
       rate.detected, rate.markers, static_cast<double>(rate.detected) / rate.markers,
       rate.wrong_ids, rate.false_positives);
-  const auto sigma2 = test_support::DetectionSweep(camera, frames, 2.0, seed + 1);
+  const auto sigma2 =
+      test_support::DetectionSweep(camera, frames, 2.0, seed + 1, CaseWriter(dump, "sigma2"));
   std::printf("point error at noise sigma 2 (all six points, %zu): median %.3f px, p95 %.3f px\n",
               sigma2.point_errors_px.size(), test_support::Median(sigma2.point_errors_px),
               test_support::Percentile(sigma2.point_errors_px, 0.95));
@@ -133,23 +175,29 @@ int Quality(const camera::CameraModel& camera, int frames, uint32_t seed) {
 
 int main(int argc, char** argv) {
   int frames = 200;
+  int repeat = 3;
   uint32_t seed = 1;
   bool quality = false;
+  std::string dump;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quality")) quality = true;
     if (i + 1 < argc && !std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
+    if (i + 1 < argc && !std::strcmp(argv[i], "--dump")) dump = argv[i + 1];
+    if (i + 1 < argc && !std::strcmp(argv[i], "--repeat"))
+      repeat = std::max(1, std::atoi(argv[i + 1]));
     if (i + 1 < argc && !std::strcmp(argv[i], "--seed"))
       seed = static_cast<uint32_t>(std::atoi(argv[i + 1]));
   }
   cv::setNumThreads(1);
   const camera::CameraModel camera = camera::ThesisCamera();
-  if (quality) return Quality(camera, frames, seed);
+  if (quality) return Quality(camera, frames, seed, dump);
   constexpr int kPerFrame = 6;
 
   // Ours: IDs 1..4 cycling, so every frame repeats some.
-  Peer ours{"otslam order-type (ours)", {}, {}, {}, {}};
+  Peer ours{"otslam order-type (ours)", {}, {}, {}, {}, {}};
   markers::DetectorStageTimes stage_sum;
   std::vector<double> stage_ms[8];
+  std::vector<double> candidates;  // quads refined per frame
   for (int k = 0; k < kPerFrame; ++k) {
     ours.ids.push_back(1 + k % 4);
     ours.art.push_back(
@@ -161,6 +209,7 @@ int main(int argc, char** argv) {
         markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions(), &times);
     const auto stages = times.Stages();
     for (size_t s = 0; s < stages.size(); ++s) stage_ms[s].push_back(stages[s].second);
+    candidates.push_back(times.candidates);
     return OurQuads(found);
   };
 
@@ -169,6 +218,7 @@ int main(int argc, char** argv) {
   std::vector<apriltag_detector_t*> apriltag_detectors;
   auto apriltag_peer = [&](float decimate) {
     Peer p{"AprilTag 3.3 tag36h11, quad_decimate " + std::to_string(static_cast<int>(decimate)),
+           {},
            {},
            {},
            {},
@@ -209,7 +259,7 @@ int main(int argc, char** argv) {
   const cv::Ptr<cv::aruco::Dictionary> dictionary =
       cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   const cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  Peer aruco{"OpenCV 4.6 ArUco DICT_4X4_50, defaults", {}, {}, {}, {}};
+  Peer aruco{"OpenCV 4.6 ArUco DICT_4X4_50, defaults", {}, {}, {}, {}, {}};
   for (int k = 0; k < kPerFrame; ++k) {
     cv::Mat cells;
     cv::aruco::drawMarker(dictionary, k, 6, cells, 1);
@@ -250,35 +300,47 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < poses.size(); ++k)
         placed.push_back({peer.ids[k], peer.art[k], 0.1, poses[k]});
       const test_support::Scene scene = test_support::RenderScene(camera, placed, options);
-      const auto start = Clock::now();
-      const std::vector<Quad> quads = peer.detect(scene.image);
-      peer.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+      std::vector<Quad> quads;
+      double wall = 1e18, cpu = 1e18;
+      for (int r = 0; r < repeat; ++r) {
+        const auto start = Clock::now();
+        const double cpu_start = ThreadCpuMs();
+        quads = peer.detect(scene.image);
+        cpu = std::min(cpu, ThreadCpuMs() - cpu_start);
+        wall =
+            std::min(wall, std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+      }
+      peer.ms.push_back(wall);
+      peer.cpu_ms.push_back(cpu);
       Score(peer, scene, quads);
     }
   }
 
   std::printf(
       "%d frames of 640x480, %d markers each (side 33-103 px, tilt 0-55 deg, blur 0.5-1.0 px,\n"
-      "noise 2-5 grey levels, gain field, clutter), one thread, seed %u\n\n",
-      frames, kPerFrame, seed);
+      "noise 2-5 grey levels, gain field, clutter), one thread, seed %u; times are the least of\n"
+      "%d runs per frame, CPU time of the thread (wall time also shown)\n\n",
+      frames, kPerFrame, seed, repeat);
   std::printf(
-      "| detector | median ms | p90 ms | detection rate | corner RMS px | ours / this (median) "
-      "|\n");
-  std::printf("|---|---|---|---|---|---|\n");
-  const double our_median = test_support::Percentile(peers[0].ms, 0.5);
+      "| detector | median ms | p90 ms | median wall ms | detection rate | corner RMS px | ours / "
+      "this (median) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  const double our_median = test_support::Percentile(peers[0].cpu_ms, 0.5);
   for (const Peer& p : peers) {
-    const double median = test_support::Percentile(p.ms, 0.5);
-    std::printf("| %s | %.2f | %.2f | %.4f | %.3f | %.2f |\n", p.name.c_str(), median,
-                test_support::Percentile(p.ms, 0.9), static_cast<double>(p.found) / p.truth,
+    const double median = test_support::Percentile(p.cpu_ms, 0.5);
+    std::printf("| %s | %.2f | %.2f | %.2f | %.4f | %.3f | %.2f |\n", p.name.c_str(), median,
+                test_support::Percentile(p.cpu_ms, 0.9), test_support::Percentile(p.ms, 0.5),
+                static_cast<double>(p.found) / p.truth,
                 std::sqrt(p.corner_sq / std::max(1, p.corners)), our_median / median);
   }
   std::printf("\nwrong IDs / false positives: ");
   for (const Peer& p : peers) std::printf("%s %d/%d; ", p.name.c_str(), p.wrong, p.false_positives);
-  std::printf("\nour stages, median ms:");
+  std::printf("\nour stages, median wall ms:");
   const auto names = markers::DetectorStageTimes{}.Stages();
   for (size_t s = 0; s < names.size(); ++s)
     std::printf(" %s %.3f", names[s].first.c_str(), test_support::Percentile(stage_ms[s], 0.5));
-  std::printf("\n");
+  std::printf("; quads refined per frame: median %.0f, p90 %.0f\n",
+              test_support::Percentile(candidates, 0.5), test_support::Percentile(candidates, 0.9));
   for (apriltag_detector_t* td : apriltag_detectors) apriltag_detector_destroy(td);
   tag36h11_destroy(family);
   return 0;

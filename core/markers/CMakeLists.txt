@@ -1,8 +1,9 @@
 target_sources(otslam_core PRIVATE
-  marker_model.cc order_type.cc pose.cc local_threshold.cc edge_lines.cc detector.cc)
+  marker_model.cc order_type.cc pose.cc local_threshold.cc edge_lines.cc square_interior.cc
+  detector.cc)
 otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc pose_test.cc
             LINK otslam_core opencv_imgcodecs)
-otslam_test(core_detector_test SOURCES detector_test.cc
+otslam_test(core_detector_test SOURCES detector_test.cc square_interior_test.cc
             LINK otslam_core otslam_test_support opencv_imgcodecs)
 otslam_test(core_detector_quality_test SOURCES detector_quality_test.cc
             LINK otslam_test_support LABELS quality)

@@ -9,6 +9,7 @@
 #include "core/markers/edge_lines.h"
 #include "core/markers/local_threshold.h"
 #include "core/markers/order_type.h"
+#include "core/markers/square_interior.h"
 
 namespace otslam::markers {
 namespace {
@@ -21,9 +22,8 @@ double MsSince(Clock::time_point start) {
 
 // A dark quadrilateral with a light hole, in full-resolution pixels, before refinement.
 struct Candidate {
-  std::array<Eigen::Vector2d, 4> corners;  // cyclic order, dark inside on the left
-  bool dark_on_left = true;
-  Eigen::Vector2d centre_vertex, a, b;  // the hole's vertices: at the centre, then the two others
+  std::array<Eigen::Vector2d, 4> corners;  // cyclic order
+  bool dark_on_left = true;                // the inside is on the left of corners[0] -> [1]
 };
 
 Eigen::Vector2d ToFullResolution(const cv::Point& p, int decimate) {
@@ -37,13 +37,6 @@ double Cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
 // Screen "left" of a -> b (x right, y down) is where Cross(b - a, p - a) < 0.
 bool LeftOf(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
   return Cross(b - a, p - a) < 0.0;
-}
-
-std::optional<Eigen::Vector2d> DiagonalCrossing(const std::array<Eigen::Vector2d, 4>& q) {
-  const Eigen::Vector2d d1 = q[2] - q[0], d2 = q[3] - q[1];
-  const double det = Cross(d1, d2);
-  if (std::abs(det) < 1e-12) return std::nullopt;
-  return q[0] + d1 * (Cross(q[1] - q[0], d2) / det);
 }
 
 bool Inside(const cv::Mat& image, const Eigen::Vector2d& p, double border) {
@@ -80,58 +73,41 @@ std::vector<Candidate> FindCandidates(const std::vector<std::vector<cv::Point>>&
     }
     if (!inside) continue;
     c.dark_on_left = LeftOf(c.corners[0], c.corners[1], c.corners[2]);
-    // The largest hole is the triangle's candidate.
-    int hole = -1;
-    double hole_area = 0.0;
-    for (int j = hierarchy[i][2]; j >= 0; j = hierarchy[j][0]) {
-      const double a = std::abs(cv::contourArea(contours[j]));
-      if (a > hole_area) {
-        hole_area = a;
-        hole = j;
-      }
+    // A light hole no larger than a quarter of the square: where the triangle may be.
+    bool has_hole = false;
+    for (int j = hierarchy[i][2]; j >= 0 && !has_hole; j = hierarchy[j][0]) {
+      const double hole = std::abs(cv::contourArea(contours[j]));
+      has_hole = hole > 0.0 && hole <= 0.25 * area;
     }
-    if (hole < 0 || hole_area > 0.25 * area || contours[hole].size() < 3) continue;
-    const std::optional<Eigen::Vector2d> centre = DiagonalCrossing(c.corners);
-    if (!centre) continue;
-    const double side = std::sqrt(area) * dec;
-    // Coarse triangle: the hole point nearest the centre, the one farthest from it, and the one
-    // farthest from the line through those two.
-    std::vector<Eigen::Vector2d> hole_points;
-    for (const cv::Point& p : contours[hole]) hole_points.push_back(ToFullResolution(p, dec));
-    auto nearest = std::min_element(hole_points.begin(), hole_points.end(), [&](auto& p, auto& q) {
-      return (p - *centre).squaredNorm() < (q - *centre).squaredNorm();
-    });
-    c.centre_vertex = *nearest;
-    if ((c.centre_vertex - *centre).norm() > 0.25 * side) continue;
-    c.a = *std::max_element(hole_points.begin(), hole_points.end(), [&](auto& p, auto& q) {
-      return (p - c.centre_vertex).squaredNorm() < (q - c.centre_vertex).squaredNorm();
-    });
-    const Eigen::Vector2d axis = c.a - c.centre_vertex;
-    c.b = *std::max_element(hole_points.begin(), hole_points.end(), [&](auto& p, auto& q) {
-      return std::abs(Cross(axis, p - c.centre_vertex)) <
-             std::abs(Cross(axis, q - c.centre_vertex));
-    });
-    if (std::abs(Cross(axis, c.b - c.centre_vertex)) < 1.0) continue;  // no triangle
+    if (!has_hole) continue;
     out.push_back(c);
   }
   return out;
 }
 
-// Six refined points: the square's corners in the candidate's cyclic order, then the triangle's
-// two label vertices; in undistorted normalised coordinates.
+// The square's refined corners and the triangle found inside, in undistorted normalised
+// coordinates; `model_to_xy` maps model coordinates to them with the square's corners at (0,0)
+// (255,0) (255,255) (0,255), in the model's handedness but at any of four rotations.
 struct RefinedMarker {
-  std::array<Eigen::Vector2d, 4> corners;
-  Eigen::Vector2d a, b;
+  std::array<Eigen::Vector2d, 4> corners;  // the candidate's cyclic order
+  Eigen::Matrix3d model_to_xy;
+  InteriorTriangle triangle;  // model units of model_to_xy
+  std::array<Eigen::Vector2d, 3> triangle_xy;
   double side_px = 0.0;
 };
 
-// Refines a polygon's sides (vertices in cyclic order, the dark side given) and intersects them.
+Eigen::Vector2d Apply(const Eigen::Matrix3d& h, const Eigen::Vector2d& p) {
+  return (h * p.homogeneous()).hnormalized();
+}
+
+// Refines a polygon's sides (vertices `v` in cyclic order, pixels, the dark side given) and
+// intersects them: vertex k lies between sides k-1 and k (undistorted normalised coordinates).
 template <size_t N>
-std::optional<std::array<EdgeLine, N>> FitPolygonSides(const cv::Mat& grey,
-                                                       const UndistortionGrid& grid,
-                                                       const std::array<Eigen::Vector2d, N>& v,
-                                                       bool dark_on_left, double slack_px,
-                                                       const EdgeFitOptions& edge) {
+std::optional<std::array<Eigen::Vector2d, N>> FitPolygon(const cv::Mat& grey,
+                                                         const UndistortionGrid& grid,
+                                                         const std::array<Eigen::Vector2d, N>& v,
+                                                         bool dark_on_left, double slack_px,
+                                                         const EdgeFitOptions& edge) {
   std::array<EdgeLine, N> lines;
   for (size_t k = 0; k < N; ++k) {
     const Eigen::Vector2d& p = v[k];
@@ -150,53 +126,128 @@ std::optional<std::array<EdgeLine, N>> FitPolygonSides(const cv::Mat& grey,
     if (!line) return std::nullopt;
     lines[k] = *line;
   }
-  return lines;
+  std::array<Eigen::Vector2d, N> out;
+  for (size_t k = 0; k < N; ++k) {
+    const auto vertex = Intersect(lines[(k + N - 1) % N], lines[k]);
+    if (!vertex) return std::nullopt;
+    out[k] = *vertex;
+  }
+  return out;
 }
+
+const Eigen::Vector2d kModelCentre(kModelSide / 2, kModelSide / 2);
 
 std::optional<RefinedMarker> Refine(const cv::Mat& grey, const UndistortionGrid& grid,
                                     const Candidate& c, const DetectorOptions& options) {
   EdgeFitOptions edge;
   edge.search_px = options.edge_search_px;
-  const double slack = 0.5 * options.decimate;
-  const auto square = FitPolygonSides(grey, grid, c.corners, c.dark_on_left, slack, edge);
-  if (!square) return std::nullopt;
-  // The triangle is light inside: its outside (dark) is on the left when its interior is not.
-  const std::array<Eigen::Vector2d, 3> tri = {c.centre_vertex, c.a, c.b};
-  const bool interior_left = LeftOf(tri[0], tri[1], tri[2]);
-  const auto triangle = FitPolygonSides(grey, grid, tri, !interior_left, slack, edge);
-  if (!triangle) return std::nullopt;
-
+  const auto corners =
+      FitPolygon(grey, grid, c.corners, c.dark_on_left, 0.5 * options.decimate, edge);
+  if (!corners) return std::nullopt;
   RefinedMarker out;
-  for (int k = 0; k < 4; ++k) {
-    const auto corner = Intersect((*square)[(k + 3) % 4], (*square)[k]);
-    if (!corner) return std::nullopt;
-    out.corners[k] = *corner;
-  }
-  const auto a = Intersect((*triangle)[0], (*triangle)[1]);
-  const auto b = Intersect((*triangle)[1], (*triangle)[2]);
-  const auto centre_vertex = Intersect((*triangle)[2], (*triangle)[0]);
-  const auto centre = DiagonalCrossing(out.corners);
-  if (!a || !b || !centre_vertex || !centre) return std::nullopt;
-  out.a = *a;
-  out.b = *b;
-  // Sizes in pixels from the normalised coordinates.
+  out.corners = *corners;
   const double fx = grid.camera().fx;
   double perimeter = 0.0;
   for (int k = 0; k < 4; ++k) perimeter += (out.corners[(k + 1) % 4] - out.corners[k]).norm();
   out.side_px = perimeter / 4.0 * fx;
-  if ((*centre_vertex - *centre).norm() * fx > options.max_centre_offset * out.side_px + 1.0) {
+
+  // The model's square has its inside on the right of (0,0) -> (255,0) (y down).
+  const bool as_model = !LeftOf(out.corners[0], out.corners[1], out.corners[2]);
+  const std::vector<Eigen::Vector2d> model_corners = {
+      {0, 0}, {kModelSide, 0}, {kModelSide, kModelSide}, {0, kModelSide}};
+  std::vector<Eigen::Vector2d> xy;
+  for (int k = 0; k < 4; ++k) xy.push_back(out.corners[as_model ? k : (4 - k) % 4]);
+  const std::optional<Eigen::Matrix3d> h = EstimateHomography(model_corners, xy);
+  if (!h) return std::nullopt;
+  out.model_to_xy = *h;
+  const std::optional<InteriorTriangle> triangle =
+      FindInteriorTriangle(grey, grid.camera(), *h, out.side_px, SquareInteriorOptions{});
+  if (!triangle) return std::nullopt;
+  // The triangle's third vertex sits on the square's centre.
+  if ((triangle->vertices[0] - kModelCentre).norm() > options.max_vertex_offset * kModelSide) {
     return std::nullopt;
   }
-  // The triangle must lie inside the square.
-  for (const Eigen::Vector2d& p : {out.a, out.b}) {
-    for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector2d& u = out.corners[k];
-      const Eigen::Vector2d& w = out.corners[(k + 1) % 4];
-      const Eigen::Vector2d& opposite = out.corners[(k + 2) % 4];
-      if ((Cross(w - u, p - u) > 0.0) != (Cross(w - u, opposite - u) > 0.0)) return std::nullopt;
+  // The light region must be a triangle: its outline close to the sides through its vertices
+  // (within the blur: 12 model units, or 1.5 px on small squares) and its area that of the
+  // triangle (blurred tips take a few per cent off; a disc or a blob is far off).
+  const double fill = triangle->outline_area / triangle->area;
+  if (!(fill > 0.8 && fill < 1.1)) return std::nullopt;
+  if (triangle->outline_deviation > std::max(12.0, 1.5 * kModelSide / out.side_px)) {
+    return std::nullopt;
+  }
+  out.triangle = *triangle;
+  for (int k = 0; k < 3; ++k) out.triangle_xy[k] = Apply(*h, triangle->vertices[k]);
+  return out;
+}
+
+double TriangleArea(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return 0.5 * std::abs(Cross(b - a, c - a));
+}
+
+// The six points in model label order (undistorted normalised) of a marker whose order type is
+// known marker `identity.id`'s. The triangle found inside must be that marker's: each vertex
+// within max_vertex_offset of the model's, its area within a factor 1.2. The square's corners are
+// the refined ones; the triangle's two label vertices are the model's, projected through the
+// homography of those corners: the square's long sides are measured far better than the
+// triangle's short, sharp-tipped ones. Nullopt if the triangle is not the marker's.
+std::optional<PointSet> KnownMarkerPoints(const RefinedMarker& r, const PointSet& measured,
+                                          const MarkerIdentity& identity,
+                                          const DetectorOptions& options) {
+  const ModelPoints& model = MarkerModelPoints(identity.id);
+  PointSet xy;
+  for (int l = 0; l < kPointsPerMarker; ++l) xy[l] = measured[identity.point_for_label[l]];
+  const std::optional<Eigen::Matrix3d> h =
+      EstimateHomography({model[0], model[1], model[4], model[5]}, {xy[0], xy[1], xy[4], xy[5]});
+  if (!h) return std::nullopt;
+  const Eigen::Matrix3d xy_to_model = h->inverse();
+  const double tolerance = options.max_vertex_offset * kModelSide;
+  if ((Apply(xy_to_model, xy[2]) - model[2]).norm() > tolerance ||
+      (Apply(xy_to_model, xy[3]) - model[3]).norm() > tolerance ||
+      (Apply(xy_to_model, r.triangle_xy[0]) - kModelCentre).norm() > tolerance) {
+    return std::nullopt;
+  }
+  const double area_ratio = r.triangle.area / TriangleArea(model[2], model[3], kModelCentre);
+  if (!(area_ratio > 1.0 / 1.2 && area_ratio < 1.2)) return std::nullopt;
+  xy[2] = Apply(*h, model[2]);
+  xy[3] = Apply(*h, model[3]);
+  return xy;
+}
+
+// The six points in the canonical labelling of a marker of no known order type. Without a model
+// to hold it to, the triangle must show straight sides of its own: lines fitted to them, starting
+// from the outline found inside, give its vertices. Nullopt if they cannot be fitted or disagree
+// with the outline's.
+std::optional<PointSet> UnknownMarkerPoints(const cv::Mat& grey, const UndistortionGrid& grid,
+                                            const RefinedMarker& r, PointSet measured,
+                                            const MarkerIdentity& identity,
+                                            const DetectorOptions& options) {
+  std::array<Eigen::Vector2d, 3> pixels;
+  for (int k = 0; k < 3; ++k) {
+    pixels[k] = grid.camera().Project({r.triangle_xy[k].x(), r.triangle_xy[k].y(), 1.0});
+  }
+  // The triangle is light inside: its outside (dark) is on the left when its interior is not.
+  const bool interior_left = LeftOf(pixels[0], pixels[1], pixels[2]);
+  EdgeFitOptions edge;
+  edge.search_px = options.edge_search_px;
+  const auto triangle = FitPolygon(grey, grid, pixels, !interior_left, 0.5, edge);
+  if (!triangle) return std::nullopt;
+  // Its fitted vertices must agree with the outline's, the third on the square's centre.
+  const Eigen::Matrix3d xy_to_model = r.model_to_xy.inverse();
+  const double tolerance = options.max_vertex_offset * kModelSide;
+  if ((Apply(xy_to_model, (*triangle)[0]) - kModelCentre).norm() > tolerance) return std::nullopt;
+  for (int k = 0; k < 3; ++k) {
+    if ((Apply(xy_to_model, (*triangle)[k]) - r.triangle.vertices[k]).norm() > tolerance) {
+      return std::nullopt;
     }
   }
-  return out;
+  // The measured set had the outline's vertices 1 and 2 at indices 4 and 5.
+  measured[4] = (*triangle)[1];
+  measured[5] = (*triangle)[2];
+  const std::optional<MarkerIdentity> again = IdentifyMarker(measured);
+  if (!again || again->id != identity.id) return std::nullopt;
+  PointSet xy;
+  for (int l = 0; l < kPointsPerMarker; ++l) xy[l] = measured[again->point_for_label[l]];
+  return xy;
 }
 
 }  // namespace
@@ -216,11 +267,10 @@ bool DetectorOptions::IsValid(std::string* error) const {
   if (min_contrast < 1 || min_contrast > 255) return fail("min_contrast must be 1..255");
   if (!(min_side_px >= 4.0)) return fail("min_side_px must be at least 4");
   if (!(border_px >= 1.0)) return fail("border_px must be at least 1");
-  if (!(max_centre_offset > 0.0 && max_centre_offset <= 0.5)) {
-    return fail("max_centre_offset must be in (0, 0.5]");
+  if (!(max_vertex_offset > 0.0 && max_vertex_offset <= 0.5)) {
+    return fail("max_vertex_offset must be in (0, 0.5]");
   }
   if (!(edge_search_px >= 1.0 && edge_search_px <= 8.0)) return fail("edge_search_px must be 1..8");
-  if (!(max_fit_rms_px > 0.0)) return fail("max_fit_rms_px must be positive");
   if (!(marker_side_m > 0.0 && std::isfinite(marker_side_m))) {
     return fail("marker_side_m must be a positive length in metres");
   }
@@ -319,10 +369,17 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
   std::vector<MarkerDetection> detections;
   for (const RefinedMarker& r : refined) {
     start = Clock::now();
-    const PointSet points = {r.corners[0], r.corners[1], r.corners[2], r.corners[3], r.a, r.b};
-    const std::optional<MarkerIdentity> identity = IdentifyMarker(points);
+    const PointSet measured = {r.corners[0], r.corners[1],     r.corners[2],
+                               r.corners[3], r.triangle_xy[1], r.triangle_xy[2]};
+    const std::optional<MarkerIdentity> identity = IdentifyMarker(measured);
+    std::optional<PointSet> xy;
+    if (identity && identity->id != kUnknownMarkerId) {
+      xy = KnownMarkerPoints(r, measured, *identity, options);
+    } else if (identity) {
+      xy = UnknownMarkerPoints(grey, grid, r, measured, *identity, options);
+    }
     t.identify_ms += MsSince(start);
-    if (!identity) continue;
+    if (!xy) continue;
 
     start = Clock::now();
     MarkerDetection d;
@@ -330,8 +387,7 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
     PlanarCorrespondences correspondences;
     const double side = options.SideForId(d.id);
     for (int l = 0; l < kPointsPerMarker; ++l) {
-      const Eigen::Vector2d& xy = points[identity->point_for_label[l]];
-      d.points[l] = cam.Project({xy.x(), xy.y(), 1.0});
+      d.points[l] = cam.Project({(*xy)[l].x(), (*xy)[l].y(), 1.0});
       d.centroid += d.points[l] / kPointsPerMarker;
     }
     if (d.id != kUnknownMarkerId) {
@@ -339,22 +395,18 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
       correspondences.marker.assign(model.begin(), model.end());
       correspondences.pixels.assign(d.points.begin(), d.points.end());
     } else {
-      // Corners in their cyclic order, oriented like the model's (0,0) (255,0) (255,255) (0,255),
-      // which has the square on its right.
+      // The square's corners alone: the model's at the corners model_to_xy maps them to.
       const double model_corners[4][2] = {
           {0, 0}, {kModelSide, 0}, {kModelSide, kModelSide}, {0, kModelSide}};
-      const bool as_model = !LeftOf(r.corners[0], r.corners[1], r.corners[2]);
-      for (int k = 0; k < 4; ++k) {
-        const int index = as_model ? k : (4 - k) % 4;
-        correspondences.marker.push_back(
-            ModelToMarkerFrame({model_corners[k][0], model_corners[k][1]}, side));
-        const Eigen::Vector2d& xy = r.corners[index];
-        correspondences.pixels.push_back(cam.Project({xy.x(), xy.y(), 1.0}));
+      for (const auto& m : model_corners) {
+        correspondences.marker.push_back(ModelToMarkerFrame({m[0], m[1]}, side));
+        const Eigen::Vector2d corner = Apply(r.model_to_xy, {m[0], m[1]});
+        correspondences.pixels.push_back(cam.Project({corner.x(), corner.y(), 1.0}));
       }
     }
     const std::optional<MarkerPose> pose = EstimateMarkerPose(correspondences, cam, options.pose);
     t.pose_ms += MsSince(start);
-    if (!pose || pose->rms_px > options.max_fit_rms_px) continue;
+    if (!pose) continue;
     d.T_camera_marker = pose->T_camera_marker;
     d.rms_px = pose->rms_px;
     d.ambiguity = pose->ambiguity;

@@ -6,14 +6,16 @@
 //              neighbourhood has contrast, spread into flat tiles from their nearest contrasty
 //              neighbour, so uneven lighting and large black squares both segment correctly
 //   contours   boundaries of the dark regions and of their holes (OpenCV, two-level hierarchy)
-//   quads      dark convex quadrilaterals with four corners inside the image and a hole whose
-//              nearest point sits on the square's centre (the diagonals' intersection): the
-//              white triangle with its third vertex at the centre
-//   refine     at full resolution: each side of the square and of the triangle is a line fitted
-//              (principal component, weighted by gradient) to the sub-pixel gradient peaks of
-//              grey-level profiles across it, in undistorted coordinates; vertices are the lines'
-//              intersections, distorted back to pixels
-//   identify   order type of the six points -> ID 1..4 (or 5) and the model labels
+//   quads      dark convex quadrilaterals with four corners inside the image and a light hole
+//   refine     at full resolution: each side of the square is a line fitted (principal
+//              component, weighted by contrast) to the sub-pixel mid-grey crossings of grey-level
+//              profiles across it, in undistorted coordinates; the corners are the lines'
+//              intersections. The triangle is then found on the square's interior resampled in
+//              model coordinates (square_interior.h), its vertex nearest the centre on the centre
+//   identify   order type of the six points -> ID 1..4 (or 5) and the model labels; a known
+//              marker's triangle must match the model's (vertices and area), and its two label
+//              points are then the model's through the homography of the square's corners; an
+//              unknown one's triangle must show straight sides of its own
 //   pose       homography, both planar solutions, Levenberg-Marquardt with lens distortion
 #pragma once
 
@@ -41,15 +43,13 @@ struct DetectorOptions {
   double min_side_px = 12.0;
   // Square corners must lie at least this far inside the image, full-resolution pixels.
   double border_px = 3.0;
-  // The triangle's centre vertex may miss the square's diagonal intersection by this fraction of
-  // the square's mean side.
-  double max_centre_offset = 0.08;
+  // Each vertex of the triangle found inside the square may miss the model's (for the third
+  // vertex: the square's centre) by this fraction of the side, measured in the square's own
+  // (model) coordinates.
+  double max_vertex_offset = 0.06;
   // Half-length of the grey-level profiles across an edge, full-resolution pixels; also bounds
   // how far the coarse outline may sit from the true edge.
   double edge_search_px = 2.5;
-  // Largest RMS, in pixels, of the six points against a homography of the model: a looser fit
-  // is not a well-formed marker.
-  double max_fit_rms_px = 1.0;
 
   // Black square side in metres for the pose, per ID where given, else marker_side_m.
   double marker_side_m = 0.10;

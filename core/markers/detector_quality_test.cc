@@ -1,9 +1,8 @@
 // The quality bars on rendered photos (tests/support/detector_quality.h), with counts
 // small enough for ctest under ASan; bench/detector_bench --quality runs the same sweeps with the
 // full counts (200 frames of six markers, 200 clutter photos, 200 poses per distance).
-// Not here yet because the detector does not meet them (see README): the detection rate of
-// 99.5 % for markers of 40 px and more (measured 98.5 %) and the 95th percentile of the point
-// error at noise sigma 2 (measured 0.41 px against 0.3; the median bar of 0.1 px is met).
+// Not here yet because the detector does not meet it (see README): the detection rate of 99.5 %
+// for markers of 40 px and more (measured 98.9 % on 282 markers).
 #include "tests/support/detector_quality.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +14,15 @@ const camera::CameraModel kCamera = camera::ThesisCamera();
 
 TEST(DetectorQuality, NoFalsePositiveOnClutter) {
   EXPECT_EQ(test_support::ClutterFalsePositives(kCamera, 40, 23), 0);
+}
+
+TEST(DetectorQuality, PointErrorAtNoiseSigmaTwo) {
+  const auto sweep = test_support::DetectionSweep(kCamera, 10, 2.0, 26);
+  ASSERT_GT(sweep.point_errors_px.size(), 300u);  // 10 photos of six markers, six points each
+  EXPECT_LE(test_support::Median(sweep.point_errors_px), 0.1);
+  EXPECT_LE(test_support::Percentile(sweep.point_errors_px, 0.95), 0.3);
+  EXPECT_EQ(sweep.wrong_ids, 0);
+  EXPECT_EQ(sweep.false_positives, 0);
 }
 
 TEST(DetectorQuality, PoseTranslationErrorNearAndFar) {

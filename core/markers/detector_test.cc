@@ -132,6 +132,40 @@ TEST(Detector, WellFormedMarkerOfAnotherOrderTypeIsIdFive) {
   EXPECT_NEAR(detections[0].T_camera_marker.translation().norm(), 0.6, 0.01);
 }
 
+// A print seen mirrored (through the back of a transparency, or a camera set to flip its image)
+// must not pass for its marker with wrong labels. Markers 1 and 3 are chiral: the mirror image has
+// another order type. Marker 4's mirror image keeps the order type but not the triangle's shape:
+// under the labels the order type gives, its triangle sits far from the model's, so it is not
+// taken for marker 4 (before the triangle was held to the model, small mirrored 4s passed with
+// mirrored labels and a wrong pose). Marker 2 is symmetric: its mirror image is marker 2.
+TEST(Detector, MirroredPrintsAreNotTakenForTheirMarker) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  for (int id = 1; id <= kNumMarkerIds; ++id) {
+    auto art = std::make_shared<MarkerArt>(test_support::OrderTypeArt(id));
+    cv::flip(art->bitmap, art->bitmap, 1);  // the quiet zone is even, so the square stays put
+    for (int view = 0; view < 6; ++view) {
+      const Eigen::Isometry3d pose =
+          test_support::MarkerPoseOnRay(camera, {150.0 + 70 * view, 120.0 + 45 * view},
+                                        0.6 + 0.25 * view, 0.7 * view, 0.15 * view, 1.1 * view);
+      SceneOptions options;
+      options.seed = 40 + view;
+      const Scene scene = RenderScene(camera, {{id, art, 0.1, pose}}, options);
+      const auto detections = DetectMarkers(scene.image, camera, DefaultDetectorOptions());
+      if (id != 2) {
+        for (const auto& d : detections) {
+          EXPECT_TRUE(d.id == kUnknownMarkerId) << "mirrored " << id << " read as " << d.id;
+        }
+        continue;
+      }
+      // The mirrored 2 is the print itself: found, with the labels of what is seen.
+      const auto score = test_support::ScoreDetections(camera, scene, detections);
+      ASSERT_EQ(score.markers.size(), 1u);
+      EXPECT_GE(score.markers[0].detection, 0) << "view " << view;
+      for (double e : score.markers[0].point_error_px) EXPECT_LT(e, 0.6) << "view " << view;
+    }
+  }
+}
+
 TEST(Detector, TakesBgrAndLargerImagesWithTheCameraScaled) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const camera::CameraModel big = camera.ScaledTo(1280, 960);

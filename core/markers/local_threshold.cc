@@ -11,23 +11,18 @@ cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options)
   assert(grey.type() == CV_8UC1 && options.tile_px > 0);
   const int t = options.tile_px;
   const int tiles_x = (grey.cols + t - 1) / t, tiles_y = (grey.rows + t - 1) / t;
-  cv::Mat tile_min(tiles_y, tiles_x, CV_8UC1, cv::Scalar(255));
-  cv::Mat tile_max(tiles_y, tiles_x, CV_8UC1, cv::Scalar(0));
-  for (int y = 0; y < grey.rows; ++y) {
-    const uint8_t* row = grey.ptr<uint8_t>(y);
-    uint8_t* lo = tile_min.ptr<uint8_t>(y / t);
-    uint8_t* hi = tile_max.ptr<uint8_t>(y / t);
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      const int x_end = std::min(grey.cols, (tx + 1) * t);
-      uint8_t a = lo[tx], b = hi[tx];
-      for (int x = tx * t; x < x_end; ++x) {
-        a = std::min(a, row[x]);
-        b = std::max(b, row[x]);
-      }
-      lo[tx] = a;
-      hi[tx] = b;
-    }
-  }
+  // Whole tiles (a replicated border changes no tile's extremes). Each tile's minimum and
+  // maximum: erosion and dilation by the tile anchored at its top-left pixel, read every t pixels
+  // (OpenCV's separable, vectorised morphology beats a scalar loop over tiles).
+  cv::Mat padded;
+  cv::copyMakeBorder(grey, padded, 0, tiles_y * t - grey.rows, 0, tiles_x * t - grey.cols,
+                     cv::BORDER_REPLICATE);
+  const cv::Mat tile_kernel = cv::Mat::ones(t, t, CV_8UC1);
+  cv::Mat lo, hi, tile_min, tile_max;
+  cv::erode(padded, lo, tile_kernel, cv::Point(0, 0));
+  cv::dilate(padded, hi, tile_kernel, cv::Point(0, 0));
+  cv::resize(lo, tile_min, cv::Size(tiles_x, tiles_y), 0, 0, cv::INTER_NEAREST);
+  cv::resize(hi, tile_max, cv::Size(tiles_x, tiles_y), 0, 0, cv::INTER_NEAREST);
   const cv::Mat kernel = cv::Mat::ones(3, 3, CV_8UC1);
   cv::erode(tile_min, tile_min, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   cv::dilate(tile_max, tile_max, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
@@ -38,9 +33,9 @@ cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options)
   std::vector<int> queue;
   queue.reserve(n);
   for (int i = 0; i < n; ++i) {
-    const int lo = tile_min.data[i], hi = tile_max.data[i];
-    if (hi - lo >= options.min_contrast) {
-      threshold[i] = (lo + hi + 1) / 2;
+    const int low = tile_min.data[i], high = tile_max.data[i];
+    if (high - low >= options.min_contrast) {
+      threshold[i] = (low + high + 1) / 2;
       queue.push_back(i);
     }
   }
@@ -57,12 +52,11 @@ cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options)
       queue.push_back(j);
     }
   }
-  for (int y = 0; y < grey.rows; ++y) {
-    const uint8_t* row = grey.ptr<uint8_t>(y);
-    uint8_t* out = dark.ptr<uint8_t>(y);
-    const int* thr = threshold.data() + (y / t) * tiles_x;
-    for (int x = 0; x < grey.cols; ++x) out[x] = row[x] < thr[x / t] ? 255 : 0;
-  }
+  // Every pixel against its tile's threshold (at most 255, so it fits 8 bits).
+  cv::Mat tile_threshold(tiles_y, tiles_x, CV_8UC1), full;
+  for (int i = 0; i < n; ++i) tile_threshold.data[i] = static_cast<uint8_t>(threshold[i]);
+  cv::resize(tile_threshold, full, padded.size(), 0, 0, cv::INTER_NEAREST);
+  cv::compare(grey, full(cv::Rect(0, 0, grey.cols, grey.rows)), dark, cv::CMP_LT);
   return dark;
 }
 

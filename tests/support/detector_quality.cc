@@ -30,7 +30,7 @@ double Percentile(std::vector<double> values, double fraction) {
 double Median(std::vector<double> values) { return Percentile(std::move(values), 0.5); }
 
 RateResult DetectionSweep(const camera::CameraModel& camera, int frames, double noise_sigma,
-                          uint32_t seed) {
+                          uint32_t seed, const SweepObserver& observer, double bad_point_px) {
   RateResult result;
   LayoutRange range;
   range.min_side_px = 40.0;
@@ -60,7 +60,12 @@ RateResult DetectionSweep(const camera::CameraModel& camera, int frames, double 
       // Foreshortening shrinks the mean side below the layout's; the bar is for >= 40 px.
       if (scene.markers[m.truth].side_px < 40.0) continue;
       ++result.markers;
-      if (m.detection < 0 || !m.id_correct) continue;
+      const bool detected = m.detection >= 0 && m.id_correct;
+      const double worst = *std::max_element(m.point_error_px.begin(), m.point_error_px.end());
+      if (observer && (!detected || worst > bad_point_px)) {
+        observer({scene.image, scene.markers[m.truth], detected, m.point_error_px});
+      }
+      if (!detected) continue;
       ++result.detected;
       for (double e : m.point_error_px) result.point_errors_px.push_back(e);
     }
