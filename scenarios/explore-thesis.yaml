@@ -2,8 +2,9 @@
 # 4, 6 and 9; thesis sections 3.6, 3.7, 4.1), in SI units with the unit in each key's name.
 # Any key left out keeps this value (core/explore/explore_options.h).
 
-# Where the camera sits on the robot: must match the robot model (robots/k0073.yaml, camera).
-camera_mount: {forward_m: 0.09, height_m: 0.14}
+# Where the camera sits on the robot: must match the robot model (robots/k0073.yaml, camera:
+# 0.13 m above the floor, 0.06 m ahead of the base origin, the optical centre on the pan axis).
+camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
 
 # Reference marker (section 3.7.1): the squarest wall marker (ID 1), ties by distance.
 reference: {wall_marker_id: 1, tie_deg: 2}

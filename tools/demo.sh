@@ -12,5 +12,11 @@ if ! "$otslam" --help | grep -q '^  run '; then
   echo "demo: (see README, 'What works today'). Nothing was run."
   exit 1
 fi
-"$otslam" run scenarios/thesis-test1.yaml --out out/thesis-test1
-echo "demo: map, pictures and report are in out/thesis-test1/ (start with report.md)"
+status=0
+"$otslam" run scenarios/thesis-test1.yaml --out out/thesis-test1 || status=$?
+if [ "$status" -le 1 ]; then
+  echo "demo: map, pictures and report are in out/thesis-test1/ (start with report.md,"
+  echo "demo: then map_joint.png and compare_joint.png)"
+fi
+# 0: the scenario's expectations hold; 1: they do not (the report says which); 2: bad input.
+exit "$status"

@@ -161,6 +161,7 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   photo.pan_rad = pan_rad;
   photo.state = state;
   photo.evasions = evasions_;
+  photo.stop = motions_;
   photo.detections = detect_(shot->image);
   ++photos_;
   LOG_INFO("explore: " << StateName(state) << ": photo " << photo.number << ", "
@@ -392,6 +393,7 @@ bool Explorer::Drive(hal::Motion motion, double seconds) {
   hal::Status status = robot_.drive().Run(motion, hal::Seconds(seconds));
   if (!status.ok()) return Fail(std::string("motion ") + hal::MotionName(motion), status);
   moved_since_localised_ = true;
+  ++motions_;
   return true;
 }
 

@@ -36,6 +36,9 @@ struct PhotoRecord {
   std::vector<markers::MarkerDetection> detections;
   std::optional<size_t> reference;  // index into detections
   int evasions = 0;                 // evasions done before the photo (the node's "turns")
+  // Drive motions made before the photo: photos with the same stop were taken from one robot
+  // pose, only the camera pan differing (the joint optimisation gives them one pose).
+  int stop = 0;
   PoseSource source = PoseSource::kNone;
   Eigen::Isometry3d T_map_camera = Eigen::Isometry3d::Identity();  // valid when localised
   geometry::Pose2 base;                                            // robot pose in the map
@@ -110,6 +113,7 @@ class Explorer {
   int next_photo_number_ = 1;
   int photos_ = 0;
   int evasions_ = 0;
+  int motions_ = 0;  // drive motions so far (PhotoRecord::stop)
   bool loop_closed_ = false;
   bool moved_since_localised_ = true;
   std::string error_;

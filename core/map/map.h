@@ -36,6 +36,9 @@ struct PhotoRecord {
   geometry::Pose2 robot;  // C: the robot pose estimate in M when the photo was taken
   double pan_rad = 0.0;   // camera pan at the photo (positive left)
   int turns = 0;          // evasions done before this photo
+  // The robot's stop (drive motions made before the photo): photos of one stop were taken from
+  // one robot pose, only the pan differing. -1: not known (every photo its own stop).
+  int stop = -1;
   std::vector<markers::MarkerDetection> detections;
 };
 

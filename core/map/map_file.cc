@@ -13,8 +13,6 @@ namespace otslam::map {
 
 using nlohmann::json;
 
-namespace {
-
 json PoseToJson(const Eigen::Isometry3d& pose) {
   json r = json::array();
   for (int i = 0; i < 3; ++i) {
@@ -25,6 +23,8 @@ json PoseToJson(const Eigen::Isometry3d& pose) {
 }
 
 json Pose2ToJson(const geometry::Pose2& p) { return {p.x, p.y, p.yaw}; }
+
+namespace {
 
 json DetectionToJson(const markers::MarkerDetection& d) {
   json points = json::array();
@@ -187,6 +187,7 @@ class MapFileReader {
       photo.robot = p["robot"].Pose2();
       photo.pan_rad = p["pan_rad"].Number();
       photo.turns = p["turns"].Int(0, kMaxInt);
+      photo.stop = p.Has("stop") ? p["stop"].Int(-1, kMaxInt) : -1;
       for (const Field& d : p["detections"].Elements()) {
         photo.detections.push_back(DetectionFromJson(d));
       }
@@ -257,6 +258,7 @@ std::string MapToJson(const MarkerMap& map) {
                       {"robot", Pose2ToJson(p.robot)},
                       {"pan_rad", p.pan_rad},
                       {"turns", p.turns},
+                      {"stop", p.stop},
                       {"detections", detections}});
   }
   json nodes = json::array(), candidates = json::array();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/map/map.h"
@@ -18,6 +19,10 @@ std::string MapToJson(const MarkerMap& map);
 // Throws io::InputError (naming `origin` and the field) for malformed, truncated or
 // inconsistent text, or a format_version newer than kMapFormatVersion.
 MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& origin);
+
+// The file's pose encodings (docs/map-format.md, "Poses"), for other files that hold map poses.
+nlohmann::json PoseToJson(const Eigen::Isometry3d& pose);
+nlohmann::json Pose2ToJson(const geometry::Pose2& pose);  // [x, y, yaw]
 
 // Written with io::WriteFileAtomically.
 void SaveMap(const std::filesystem::path& file, const MarkerMap& map);

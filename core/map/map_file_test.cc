@@ -38,6 +38,19 @@ TEST(MapFile, RoundTripKeepsEverything) {
   EXPECT_EQ(o.points[3], back.FindPhoto(o.photo)->detections[o.detection].points[3]);
 }
 
+// The robot's stop is kept; files written before it existed read as "not known".
+TEST(MapFile, StopsRoundTripAndDefaultToUnknown) {
+  SyntheticScene scene = MakeScene(SceneOptions{});
+  for (size_t k = 0; k < scene.photos.size(); ++k) scene.photos[k].stop = static_cast<int>(k / 2);
+  const std::string text = MapToJson(BuildMap(scene));
+  const MarkerMap back = MapFromJson(text, "map.json");
+  EXPECT_EQ(back.Photos()[3].stop, 1);
+  EXPECT_EQ(MapToJson(back), text);
+  nlohmann::json old = nlohmann::json::parse(text);
+  for (nlohmann::json& photo : old["photos"]) photo.erase("stop");
+  EXPECT_EQ(MapFromJson(old.dump(), "map.json").Photos()[3].stop, -1);
+}
+
 TEST(MapFile, ResumedMapEndsAsTheUninterruptedOne) {
   const SyntheticScene scene = MakeScene(SceneOptions{});
   const MarkerMap whole = BuildMap(scene);

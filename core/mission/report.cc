@@ -26,17 +26,10 @@ std::string Format(const char* format, double value) {
 
 std::string Cm(double metres) { return Format("%.1f", metres * 100.0); }
 
-nlohmann::json FiguresJson(const OptimisationFigures& f) {
+nlohmann::json TruthJson(const std::optional<Evaluation>& truth) {
   nlohmann::json j;
-  j["ran"] = f.ran;
-  j["iterations"] = f.iterations;
-  j["rms_initial_px"] = f.rms_initial_px;
-  j["rms_final_px"] = f.rms_final_px;
-  j["max_sigma_x_m"] = f.max_sigma_x_m;
-  j["max_sigma_y_m"] = f.max_sigma_y_m;
-  j["seconds"] = f.seconds;
-  if (f.truth) {
-    const Evaluation& e = *f.truth;
+  if (truth) {
+    const Evaluation& e = *truth;
     j["marker_error_rms_m"] = e.marker_error_rms_m;
     j["marker_error_max_m"] = e.marker_error_max_m;
     j["markers_matched"] = e.markers_matched;
@@ -50,6 +43,23 @@ nlohmann::json FiguresJson(const OptimisationFigures& f) {
       j[key] = nullptr;
     }
   }
+  return j;
+}
+
+nlohmann::json FiguresJson(const OptimisationFigures& f) {
+  nlohmann::json j = TruthJson(f.truth);
+  j["ran"] = f.ran;
+  j["markers"] = f.markers;
+  j["images"] = f.images;
+  j["observations"] = f.observations;
+  j["iterations"] = f.iterations;
+  j["rms_initial_px"] = f.rms_initial_px;
+  j["rms_final_px"] = f.rms_final_px;
+  j["rms_final_map_px"] = f.rms_final_map_px;
+  j["max_sigma_thesis_x_m"] = f.max_sigma_thesis_x_m;
+  j["max_sigma_thesis_z_m"] = f.max_sigma_thesis_z_m;
+  j["seconds"] = f.seconds;
+  j["termination"] = f.termination;
   return j;
 }
 
@@ -115,6 +125,7 @@ nlohmann::json ReportJson(const RunReport& r) {
   j["end_reason"] = r.end_reason;
   j["robot_seconds"] = r.robot_seconds;
   j["wall_seconds"] = r.wall_seconds;
+  j["mapped"] = TruthJson(r.mapped_truth);
   j["thesis"] = FiguresJson(r.thesis);
   j["joint"] = FiguresJson(r.joint);
   j["expectations_met"] = r.failures.empty();
@@ -143,39 +154,60 @@ std::string ReportMarkdown(const RunReport& r) {
   const auto figure = [](const OptimisationFigures& f, const std::string& text) {
     return f.ran ? text : std::string("not run");
   };
+  const auto both = [&](const std::string& name, auto get, const std::string& t1,
+                        const std::string& t2) {
+    row(name, figure(th, get(th)), figure(jo, get(jo)), t1, t2);
+  };
+  const auto integer = [](int OptimisationFigures::*field) {
+    return [field](const OptimisationFigures& f) { return std::to_string(f.*field); };
+  };
+  const auto real = [](double OptimisationFigures::*field, const char* format, double scale) {
+    return [=](const OptimisationFigures& f) { return Format(format, f.*field * scale); };
+  };
   row("markers detected", std::to_string(r.markers_mapped), std::to_string(r.markers_mapped),
       std::to_string(kThesisTest1.markers), std::to_string(kThesisTest2.markers));
   row("images", std::to_string(r.images), std::to_string(r.images),
       std::to_string(kThesisTest1.images), std::to_string(kThesisTest2.images));
-  row("iterations", figure(th, std::to_string(th.iterations)),
-      figure(jo, std::to_string(jo.iterations)), std::to_string(kThesisTest1.iterations),
-      std::to_string(kThesisTest2.iterations));
-  row("initial RMS (px)", figure(th, Format("%.3f", th.rms_initial_px)),
-      figure(jo, Format("%.3f", jo.rms_initial_px)), Format("%.3f", kThesisTest1.rms_initial_px),
-      Format("%.3f", kThesisTest2.rms_initial_px));
-  row("final RMS (px)", figure(th, Format("%.3f", th.rms_final_px)),
-      figure(jo, Format("%.3f", jo.rms_final_px)), Format("%.3f", kThesisTest1.rms_final_px),
-      Format("%.3f", kThesisTest2.rms_final_px));
-  row("max uncertainty X (cm)", figure(th, Cm(th.max_sigma_x_m)), figure(jo, Cm(jo.max_sigma_x_m)),
-      Format("%.2f", kThesisTest1.sigma_x_cm), Format("%.2f", kThesisTest2.sigma_x_cm));
-  row("max uncertainty Z (cm)", figure(th, Cm(th.max_sigma_y_m)), figure(jo, Cm(jo.max_sigma_y_m)),
-      Format("%.2f", kThesisTest1.sigma_z_cm), Format("%.2f", kThesisTest2.sigma_z_cm));
+  both(
+      "markers placed / views used",
+      [](const OptimisationFigures& f) {
+        return std::to_string(f.markers) + " / " + std::to_string(f.observations);
+      },
+      "-", "-");
+  both("iterations", integer(&OptimisationFigures::iterations),
+       std::to_string(kThesisTest1.iterations), std::to_string(kThesisTest2.iterations));
+  both("initial RMS (px)", real(&OptimisationFigures::rms_initial_px, "%.3f", 1.0),
+       Format("%.3f", kThesisTest1.rms_initial_px), Format("%.3f", kThesisTest2.rms_initial_px));
+  both("final RMS (px)", real(&OptimisationFigures::rms_final_px, "%.3f", 1.0),
+       Format("%.3f", kThesisTest1.rms_final_px), Format("%.3f", kThesisTest2.rms_final_px));
+  both("final RMS, map through robot poses (px)",
+       real(&OptimisationFigures::rms_final_map_px, "%.3f", 1.0), "-", "-");
+  both("max uncertainty X (cm)", real(&OptimisationFigures::max_sigma_thesis_x_m, "%.2f", 100.0),
+       Format("%.2f", kThesisTest1.sigma_x_cm), Format("%.2f", kThesisTest2.sigma_x_cm));
+  both("max uncertainty Z (cm)", real(&OptimisationFigures::max_sigma_thesis_z_m, "%.2f", 100.0),
+       Format("%.2f", kThesisTest1.sigma_z_cm), Format("%.2f", kThesisTest2.sigma_z_cm));
   const auto extent = [&](const OptimisationFigures& f) {
     if (!f.ran || !f.truth) return std::string("-");
     return Cm(f.truth->extent_m.x()) + " x " + Cm(f.truth->extent_m.y());
   };
   row("map extent (cm)", extent(th), extent(jo), "184 x 120", "196 x 120");
-  row("seconds", figure(th, Format("%.4f", th.seconds)), figure(jo, Format("%.4f", jo.seconds)),
-      "-", "-");
-  md << "\nThe thesis's uncertainties are along its map axes X (along the origin's wall) and Z;\n"
-        "ours are the same axes (map y and x). Thesis figures: Table 4.1 and section 4.2.\n";
-  if (th.truth || jo.truth) {
+  both("time (ms)", real(&OptimisationFigures::seconds, "%.1f", 1e3), "-", "-");
+  md << "\nThesis figures: Table 4.1 and section 4.2 (real runs). Uncertainties are one sigma\n"
+        "along the thesis's map axes: X along the origin's wall, Z away from it. The thesis\n"
+        "method's final RMS is that of its refined views (what the thesis reports); the row\n"
+        "below it is its recomposed map seen through the unchanged robot poses.\n";
+  if (r.mapped_truth || th.truth || jo.truth) {
     md << "\n## Against ground truth (simulator only)\n\n";
-    md << "Map frame to world frame through the origin marker's true pose, no fitting.\n\n";
-    md << "| | thesis method | joint BA |\n|---|---|---|\n";
+    md << "Map frame to world frame through the origin marker's true pose, no fitting. The\n"
+          "expectations judge the joint BA column.\n\n";
+    md << "| | as mapped | thesis method | joint BA |\n|---|---|---|---|\n";
+    const std::optional<Evaluation>& any = jo.truth ? jo.truth : r.mapped_truth;
     const auto truth_row = [&](const std::string& name, auto get) {
-      md << "| " << name << " | " << (th.truth ? get(*th.truth) : "-") << " | "
-         << (jo.truth ? get(*jo.truth) : "-") << " |\n";
+      md << "| " << name;
+      for (const std::optional<Evaluation>* e : {&r.mapped_truth, &th.truth, &jo.truth}) {
+        md << " | " << (*e ? get(**e) : std::string("-"));
+      }
+      md << " |\n";
     };
     truth_row("markers matched / spurious", [](const Evaluation& e) {
       return std::to_string(e.markers_matched) + " / " + std::to_string(e.markers_spurious);
@@ -184,9 +216,9 @@ std::string ReportMarkdown(const RunReport& r) {
               [](const Evaluation& e) { return Cm(e.marker_error_rms_m); });
     truth_row("marker error max (cm)",
               [](const Evaluation& e) { return Cm(e.marker_error_max_m); });
-    truth_row("extent (cm), true " + (jo.truth ? Cm(jo.truth->extent_true_m.x()) + " x " +
-                                                     Cm(jo.truth->extent_true_m.y())
-                                               : std::string("?")),
+    truth_row("extent (cm), true " +
+                  (any ? Cm(any->extent_true_m.x()) + " x " + Cm(any->extent_true_m.y())
+                       : std::string("?")),
               [](const Evaluation& e) { return Cm(e.extent_m.x()) + " x " + Cm(e.extent_m.y()); });
     truth_row("trajectory error ATE (cm)", [](const Evaluation& e) { return Cm(e.ate_m); });
     md << "\nMarkers in the world: " << r.markers_true << ". Collisions: " << r.collisions << ".\n";

@@ -16,14 +16,22 @@
 
 namespace otslam::mission {
 
+// One optimisation's row of Table 4.1 (optimise::OptimisationSummary, as the report shows it).
 struct OptimisationFigures {
   bool ran = false;
+  int markers = 0;       // markers placed
+  int images = 0;        // photos whose views were used
+  int observations = 0;  // marker views used
   int iterations = 0;
   double rms_initial_px = 0.0;
   double rms_final_px = 0.0;
-  double max_sigma_x_m = 0.0;  // largest marker position uncertainty (1 sigma), map axes
-  double max_sigma_y_m = 0.0;
+  double rms_final_map_px = 0.0;  // the final map through the final robot poses
+  // Largest marker position uncertainty (1 sigma) along the thesis's map axes: X along the
+  // origin's wall (= y_M), Z away from it (= -x_M).
+  double max_sigma_thesis_x_m = 0.0;
+  double max_sigma_thesis_z_m = 0.0;
   double seconds = 0.0;             // wall time of the optimisation
+  std::string termination;          // the solver's words
   std::optional<Evaluation> truth;  // when ground truth is there
 };
 
@@ -40,6 +48,7 @@ struct RunReport {
   std::string end_reason;
   double robot_seconds = 0.0;
   double wall_seconds = 0.0;
+  std::optional<Evaluation> mapped_truth;  // the map as built, before any optimisation
   OptimisationFigures thesis;
   OptimisationFigures joint;
   std::vector<std::string> failures;  // unmet expectations, in words

@@ -57,6 +57,22 @@ TEST(Report, ExpectationsAreJudgedOnTheJointMap) {
   EXPECT_THAT(ReportMarkdown(r), HasSubstr("NOT met"));
 }
 
+// The map as built is evaluated in its own column: the joint column holds only the joint map.
+TEST(Report, TheMapAsBuiltHasItsOwnColumn) {
+  RunReport r = Sample();
+  Evaluation mapped;
+  mapped.marker_error_rms_m = 0.046;
+  mapped.marker_error_max_m = 0.09;
+  r.mapped_truth = mapped;
+  const std::string md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("| | as mapped | thesis method | joint BA |"));
+  EXPECT_THAT(md, HasSubstr("| marker error RMS (cm) | 4.6 | - | 1.0 |"));
+  EXPECT_THAT(md, HasSubstr("| iterations | not run | 12 |"));
+  const nlohmann::json j = ReportJson(r);
+  EXPECT_EQ(j["mapped"]["marker_error_rms_m"], 0.046);
+  EXPECT_EQ(j["joint"]["marker_error_rms_m"], 0.01);
+}
+
 TEST(Report, TumLinesAreTimeXYZAndAQuaternion) {
   const std::string tum = TumTrajectory({{1.5, {0.5, 0.25, M_PI / 2}}});
   EXPECT_THAT(tum, HasSubstr("1.500000 0.500000 0.250000 0 0 0 0.707106781 0.707106781\n"));

@@ -79,7 +79,9 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   std::vector<View> all_views = CollectViews(map, options.max_ambiguity, &dropped);
   const int n_nodes = static_cast<int>(map.Nodes().size());
   const int n_photos = static_cast<int>(map.Photos().size());
-  const std::vector<bool> linked = LinkedToOrigin(all_views, n_nodes, n_photos);
+  int n_stops = 0;
+  const std::vector<int> stop_of_photo = StopOfPhoto(map, &n_stops);
+  const std::vector<bool> linked = LinkedToOrigin(all_views, n_nodes, stop_of_photo, n_stops);
   std::vector<View> views;
   for (const View& v : all_views) {
     if (linked[v.node]) views.push_back(v);
@@ -99,16 +101,25 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
 
   const map::MapOptions& mo = map.options();
   const std::vector<MarkerPoints> points = NodePoints(map);
-  std::vector<std::array<double, 3>> robot(n_photos);
+  // One planar pose per stop, started from the stop's photo with the most views (a photo
+  // without any is only dead reckoning).
+  std::vector<int> views_of_photo(n_photos, 0);
+  for (const View& v : views) ++views_of_photo[v.photo];
+  std::vector<int> start_photo(n_stops, -1);
   for (int p = 0; p < n_photos; ++p) {
-    const geometry::Pose2& r = map.Photos()[p].robot;
-    robot[p] = {r.x, r.y, r.yaw};
+    int& best = start_photo[stop_of_photo[p]];
+    if (best < 0 || views_of_photo[p] > views_of_photo[best]) best = p;
+  }
+  std::vector<std::array<double, 3>> robot(n_stops);
+  for (int s = 0; s < n_stops; ++s) {
+    const geometry::Pose2& r = map.Photos()[start_photo[s]].robot;
+    robot[s] = {r.x, r.y, r.yaw};
   }
   std::vector<std::array<double, 6>> marker(n_nodes);
   for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(map.Nodes()[n].T_map_marker);
 
   auto camera_from_marker = [&](const View& v) {
-    const std::array<double, 3>& r = robot[v.photo];
+    const std::array<double, 3>& r = robot[stop_of_photo[v.photo]];
     const Eigen::Isometry3d T_map_camera =
         localise::CameraPose({r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad);
     return T_map_camera.inverse() * FromPoseBlock(marker[v.node].data());
@@ -126,7 +137,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
         new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 6>(
             new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
                                   points[v.node], v.observation->points}),
-        loss.get(), robot[v.photo].data(), marker[v.node].data());
+        loss.get(), robot[stop_of_photo[v.photo]].data(), marker[v.node].data());
   }
   // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
   // marker's floor position and rotation are held (they define M). Its height is not a gauge
@@ -154,9 +165,12 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
                               FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
   }
-  for (const View& v : views) {
-    const std::array<double, 3>& r = robot[v.photo];
-    result.robot[v.photo] = {r[0], r[1], geometry::WrapAngle(r[2])};
+  std::vector<bool> stop_used(n_stops, false);
+  for (const View& v : views) stop_used[stop_of_photo[v.photo]] = true;
+  for (int p = 0; p < n_photos; ++p) {
+    if (!stop_used[stop_of_photo[p]]) continue;
+    const std::array<double, 3>& r = robot[stop_of_photo[p]];
+    result.robot[p] = {r[0], r[1], geometry::WrapAngle(r[2])};
   }
   if (options.compute_uncertainty) {
     MarkerSigmas(problem, solved, marker, placed, result.markers);

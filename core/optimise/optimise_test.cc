@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "core/map/synthetic_scene.h"
 
 namespace otslam::optimise {
@@ -161,6 +163,60 @@ TEST(Optimise, MarkersWithNoChainToTheOriginAreReportedNotPlaced) {
   EXPECT_EQ(static_cast<int>(result.markers.size()), static_cast<int>(map.Nodes().size()) - 1);
   EXPECT_LT(result.summary.rms_final_px, 1.0);
   EXPECT_EQ(result.robot.size(), map.Photos().size());
+}
+
+// The scene with every photo split into photos of one detection each, all of one stop: as in a
+// run that pans the camera at a stop and sees a different marker in each photo.
+// `truth_of_photo` gets each new photo's true marker (an index into scene.markers).
+map::MarkerMap OneMarkerPerPhoto(const SyntheticScene& scene, bool stops_known,
+                                 std::map<int, int>* truth_of_photo = nullptr) {
+  map::MarkerMap map(scene.options.map);
+  int number = 0;
+  for (size_t p = 0; p < scene.photos.size(); ++p) {
+    for (size_t k = 0; k < scene.photos[p].detections.size(); ++k) {
+      const markers::MarkerDetection& d = scene.photos[p].detections[k];
+      map::PhotoRecord photo = scene.photos[p];
+      photo.number = ++number;
+      photo.stop = stops_known ? static_cast<int>(p) : -1;
+      photo.detections = {d};
+      photo.detections[0].index_in_photo = 0;
+      if (truth_of_photo) (*truth_of_photo)[photo.number] = scene.truth[p][k];
+      if (map.HasOrigin()) {
+        map.AddPhoto(photo);
+      } else {
+        map.AddFirstPhoto(photo, 0);
+      }
+    }
+  }
+  return map;
+}
+
+// Photos of one stop share one robot pose, which is what links the marker seen before a pan to
+// the one seen after it: without the stops, no marker is tied to any other.
+TEST(Optimise, PhotosOfOneStopShareTheRobotPose) {
+  const SyntheticScene scene = map::MakeScene(SceneOptions{});
+  const map::MarkerMap unknown = OneMarkerPerPhoto(scene, false);
+  const OptimisedMap alone = OptimiseJoint(unknown, scene.options.camera);
+  EXPECT_EQ(alone.summary.markers, 1) << "only the origin";
+  std::map<int, int> truth_of_photo;
+  const map::MarkerMap known = OneMarkerPerPhoto(scene, true, &truth_of_photo);
+  const OptimisedMap result = OptimiseJoint(known, scene.options.camera);
+  EXPECT_TRUE(result.unplaced_keys.empty());
+  EXPECT_EQ(result.summary.markers, static_cast<int>(known.Nodes().size()));
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  double worst = 0.0;
+  for (const OptimisedMarker& m : result.markers) {
+    const int truth = truth_of_photo.at(known.FindNode(m.key)->observations.front().photo);
+    worst = std::max(
+        worst,
+        (m.T_map_marker.translation() - scene.markers[truth].T_map_marker.translation()).norm());
+  }
+  EXPECT_LE(worst, 0.05);
+  for (size_t p = 1; p < known.Photos().size(); ++p) {
+    if (known.Photos()[p].stop != known.Photos()[p - 1].stop) continue;
+    EXPECT_EQ(result.robot[p].x, result.robot[p - 1].x) << "photo " << p;
+    EXPECT_EQ(result.robot[p].yaw, result.robot[p - 1].yaw) << "photo " << p;
+  }
 }
 
 TEST(Optimise, EmptyMapsGiveEmptyResults) {

@@ -55,15 +55,28 @@ std::vector<View> CollectViews(const map::MarkerMap& map, double max_ambiguity, 
   return views;
 }
 
-std::vector<bool> LinkedToOrigin(const std::vector<View>& views, int nodes, int photos) {
-  // Union-find over nodes [0, nodes) and photos [nodes, nodes + photos).
-  std::vector<int> parent(nodes + photos);
+std::vector<int> StopOfPhoto(const map::MarkerMap& map, int* stops) {
+  const std::vector<map::PhotoRecord>& photos = map.Photos();
+  std::vector<int> stop_of_photo(photos.size());
+  int count = 0;
+  for (size_t p = 0; p < photos.size(); ++p) {
+    const bool same = p > 0 && photos[p].stop >= 0 && photos[p].stop == photos[p - 1].stop;
+    stop_of_photo[p] = same ? stop_of_photo[p - 1] : count++;
+  }
+  *stops = count;
+  return stop_of_photo;
+}
+
+std::vector<bool> LinkedToOrigin(const std::vector<View>& views, int nodes,
+                                 const std::vector<int>& stop_of_photo, int stops) {
+  // Union-find over nodes [0, nodes) and stops [nodes, nodes + stops).
+  std::vector<int> parent(nodes + stops);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (const View& v : views) parent[find(v.node)] = find(nodes + v.photo);
+  for (const View& v : views) parent[find(v.node)] = find(nodes + stop_of_photo[v.photo]);
   std::vector<bool> linked(nodes, false);
   std::set<int> seen;
   for (const View& v : views) seen.insert(v.node);

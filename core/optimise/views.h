@@ -23,8 +23,15 @@ struct View {
 // Views of confirmed nodes whose ambiguity is at most `max_ambiguity`; `dropped` counts the rest.
 std::vector<View> CollectViews(const map::MarkerMap& map, double max_ambiguity, int* dropped);
 
-// For each node: true when its views link it to the origin (node 0) through shared photos.
-std::vector<bool> LinkedToOrigin(const std::vector<View>& views, int nodes, int photos);
+// The stop of each photo (index into map.Photos()), numbered 0 .. *stops - 1: consecutive photos
+// of one robot stop (map::PhotoRecord::stop) were taken from one robot pose, only the pan
+// differing, so the joint optimisation gives them one pose. That also links the markers seen
+// before a pan to those seen after it.
+std::vector<int> StopOfPhoto(const map::MarkerMap& map, int* stops);
+
+// For each node: true when its views link it to the origin (node 0) through shared stops.
+std::vector<bool> LinkedToOrigin(const std::vector<View>& views, int nodes,
+                                 const std::vector<int>& stop_of_photo, int stops);
 
 // RMS over the six points of every view, pixels, with the view's camera <- marker pose given.
 double ReprojectionRms(const std::vector<View>& views, const camera::CameraModel& camera,
