@@ -32,3 +32,6 @@ otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_ro
             sim_config_test.cc motion_tables_test.cc sim_camera_test.cc LINK otslam_sim)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)
+
+# Navigation: the world as a layout and a map, for planning on the true room and for tests.
+target_sources(otslam_sim PRIVATE nav_layout.cc)

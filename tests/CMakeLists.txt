@@ -21,3 +21,8 @@ otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
             LINK otslam_chessboard_photos opencv_imgcodecs)
 target_compile_definitions(cli_markers_calibrate_test PRIVATE OTSLAM_BINARY="${otslam_command}")
 add_dependencies(cli_markers_calibrate_test otslam)
+
+# Navigation against the real simulator, renderer and detector (core/navigate).
+if(TARGET otslam_sim)
+  add_subdirectory(navigate)
+endif()

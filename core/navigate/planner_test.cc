@@ -8,38 +8,13 @@
 
 #include "core/navigate/layout.h"
 #include "core/navigate/occupancy_grid.h"
+#include "core/navigate/test_arena.h"
 
 namespace otslam::navigate {
 namespace {
 
-// An upright marker above floor point (x, y_m), 0.13 m up, its face turned toward `facing_yaw`.
-MapMarkerPose Marker(int key, int id, double x, double y_m, double facing_yaw) {
-  const Eigen::Vector3d out(std::cos(facing_yaw), std::sin(facing_yaw), 0.0);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d z = -out, down(0, 0, -1);
-  T.linear().col(0) = down.cross(z);
-  T.linear().col(1) = down;
-  T.linear().col(2) = z;
-  T.translation() = Eigen::Vector3d(x, y_m, 0.13);
-  return {key, id, T};
-}
-
-// The thesis arena of worlds/thesis-arena.yaml: 2.0 x 1.2 m, ten wall markers, two 0.2 m boxes
-// centred at (0.7, 0.6) and (1.3, 0.6) with obstacle markers 2 (east box, west face), 3 (west
-// box, east face) and 4 (west box, south face).
-std::vector<MapMarkerPose> ThesisArena() {
-  const double kPi = M_PI;
-  return {Marker(0, 1, 0.3, 0.0, kPi / 2),  Marker(1, 1, 1.0, 0.0, kPi / 2),
-          Marker(2, 1, 1.7, 0.0, kPi / 2),  Marker(3, 1, 2.0, 0.3, kPi),
-          Marker(4, 1, 2.0, 0.9, kPi),      Marker(5, 1, 1.7, 1.2, -kPi / 2),
-          Marker(6, 1, 1.0, 1.2, -kPi / 2), Marker(7, 1, 0.3, 1.2, -kPi / 2),
-          Marker(8, 1, 0.0, 0.9, 0.0),      Marker(9, 1, 0.0, 0.3, 0.0),
-          Marker(10, 2, 1.2, 0.6, kPi),     Marker(11, 3, 0.8, 0.6, 0.0),
-          Marker(12, 4, 0.7, 0.5, -kPi / 2)};
-}
-
 TEST(Layout, WallLinesMeetAtTheArenaCorners) {
-  const Layout layout = LayoutFromMarkers(ThesisArena(), LayoutOptions{});
+  const Layout layout = LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{});
   ASSERT_EQ(layout.walls.size(), 4u);
   const std::vector<Eigen::Vector2d> corners = {{0, 0}, {2, 0}, {2, 1.2}, {0, 1.2}};
   for (const Segment& wall : layout.walls) {
@@ -58,13 +33,13 @@ TEST(Layout, WallLinesMeetAtTheArenaCorners) {
 }
 
 TEST(Layout, NoisyMarkersStillCloseTheRoom) {
-  std::vector<MapMarkerPose> markers = ThesisArena();
+  std::vector<MapMarkerPose> markers = testing::ThesisArena();
   // A few centimetres and degrees off, as a map built by exploration is.
   const double dx[] = {0.02, -0.015, 0.01, -0.02, 0.025, 0.0, -0.01, 0.02, 0.015, -0.025};
   for (int k = 0; k < 10; ++k) {
     const Eigen::Vector2d p = markers[k].T_map_marker.translation().head<2>();
     const double yaw = map::MarkerFacingYaw(markers[k].T_map_marker) + dx[k];
-    markers[k] = Marker(k, 1, p.x() + dx[k], p.y() - dx[(k + 3) % 10], yaw);
+    markers[k] = testing::Marker(k, 1, p.x() + dx[k], p.y() - dx[(k + 3) % 10], yaw);
   }
   const Layout layout = LayoutFromMarkers(markers, LayoutOptions{});
   EXPECT_EQ(layout.walls.size(), 4u);
@@ -75,7 +50,7 @@ TEST(Layout, NoisyMarkersStillCloseTheRoom) {
 }
 
 TEST(OccupancyGrid, InflatesByTheRobotRadius) {
-  const OccupancyGrid grid(LayoutFromMarkers(ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
   const double need = GridOptions{}.robot_radius_m + GridOptions{}.safety_margin_m;
   EXPECT_TRUE(grid.SafeAt({1.0, 0.25}));    // 0.25 m from the south wall, 0.25 from the boxes
   EXPECT_FALSE(grid.SafeAt({1.0, 0.10}));   // 0.10 m from the south wall
@@ -88,7 +63,7 @@ TEST(OccupancyGrid, InflatesByTheRobotRadius) {
 }
 
 TEST(Planner, ShortestSafePathAroundTheBoxes) {
-  const OccupancyGrid grid(LayoutFromMarkers(ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
   const Eigen::Vector2d start(0.35, 0.6), goal(1.65, 0.6);  // the boxes lie between them
   const Plan plan = PlanPath(grid, start, goal, PlanOptions{});
   ASSERT_TRUE(plan.found) << plan.why;
@@ -107,7 +82,7 @@ TEST(Planner, ShortestSafePathAroundTheBoxes) {
 }
 
 TEST(Planner, StraightWhenNothingIsInTheWay) {
-  const OccupancyGrid grid(LayoutFromMarkers(ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
   const Plan plan = PlanPath(grid, {0.3, 0.25}, {1.0, 0.25}, PlanOptions{});
   ASSERT_TRUE(plan.found) << plan.why;
   EXPECT_EQ(plan.waypoints.size(), 1u);
@@ -115,7 +90,7 @@ TEST(Planner, StraightWhenNothingIsInTheWay) {
 }
 
 TEST(Planner, RefusesAGoalInAnObstacleAndLeavesAWall) {
-  const OccupancyGrid grid(LayoutFromMarkers(ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
   const Plan into_box = PlanPath(grid, {0.3, 0.3}, {0.7, 0.6}, PlanOptions{});
   EXPECT_FALSE(into_box.found);
   EXPECT_NE(into_box.why.find("goal (70, 60) cm"), std::string::npos) << into_box.why;

@@ -1,0 +1,195 @@
+#include "core/navigate/look_around.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "core/navigate/route_follower.h"
+
+namespace otslam::navigate {
+
+LookOptions DefaultLookOptions() {
+  LookOptions options;
+  for (int deg = -90; deg <= 90; deg += 30) options.sweep_pans_rad.push_back(deg * M_PI / 180.0);
+  return options;
+}
+
+bool LookOptions::IsValid(std::string* error) const {
+  if (sweep_pans_rad.empty() || sure_matched < 1 || max_half_turns < 0 || !(turn_drift_m > 0.0) || max_moves < 0 ||
+      !(max_move_m >= min_move_m) || !(min_move_m > 0.0) || !(move_drift_m > 0.0)) {
+    *error =
+        "look: at least one sweep pan, sure_matched at least 1, max_half_turns not negative, "
+        "turn_drift_m positive, max_moves not "
+        "negative, 0 < min_move_m <= max_move_m, move_drift_m positive";
+    return false;
+  }
+  return relocalise.IsValid(error) && grid.IsValid(error) && tables.advance.IsValid(error) &&
+         tables.turn.IsValid(error);
+}
+
+hal::Result<std::vector<SeenMarker>> PhotographAt(hal::Robot& robot, const Detector& detect,
+                                                  const localise::CameraMount& mount,
+                                                  double pan_rad) {
+  const hal::PanRange range = robot.pan().Range();
+  const double pan = std::clamp(pan_rad, range.min_rad, range.max_rad);
+  if (robot.pan().Angle() != pan) {
+    const hal::Status moved = robot.pan().SetAngle(pan);
+    if (!moved.ok()) return moved;
+  }
+  hal::Result<hal::Photo> photo = robot.camera().Capture();
+  if (!photo.ok()) return photo.status();
+  return SeenInPhoto(detect(photo.value().image), mount, pan, photo.value().number);
+}
+
+namespace {
+
+// One stop: the straight-ahead photo (when `ahead_first`), then the sweep unless it decided.
+struct Stop {
+  Relocalisation decision;
+  std::vector<SeenMarker> sightings;
+  std::vector<double> pans;
+};
+
+hal::Status LookFromHere(hal::Robot& robot, const Detector& detect, const MapView& map,
+                         const LookOptions& options, bool ahead_first, LookResult& result,
+                         Stop& stop) {
+  const auto photograph = [&](double pan) -> hal::Status {
+    hal::Result<std::vector<SeenMarker>> seen = PhotographAt(robot, detect, map.mount, pan);
+    if (!seen.ok()) return seen.status();
+    ++result.photos;
+    stop.sightings.insert(stop.sightings.end(), seen.value().begin(), seen.value().end());
+    stop.pans.push_back(robot.pan().Angle());
+    return hal::Status::Ok();
+  };
+  const auto decide = [&] {
+    ViewModel view{map.camera, map.mount, stop.pans};
+    stop.decision = Relocalise(stop.sightings, map.markers, map.layout, view, options.relocalise);
+  };
+  if (ahead_first) {
+    if (hal::Status s = photograph(0.0); !s.ok()) return s;
+    decide();
+    result.log.push_back("straight ahead: " + stop.decision.why);
+    if (stop.decision.chosen() && stop.decision.chosen()->matched >= options.sure_matched)
+      return hal::Status::Ok();
+  }
+  for (double pan : options.sweep_pans_rad) {
+    if (ahead_first && pan == 0.0) continue;  // already taken
+    if (hal::Status s = photograph(pan); !s.ok()) return s;
+  }
+  decide();
+  char text[64];
+  std::snprintf(text, sizeof text, "pan sweep (%zu photos): ", stop.pans.size());
+  result.log.push_back(text + stop.decision.why);
+  return hal::Status::Ok();
+}
+
+}  // namespace
+
+namespace {
+
+// Of the headings around the robot, the one along which it can advance farthest (up to
+// `max_m`) whichever of `hypotheses` is true: the free run along it on the grid, taken at its
+// shortest over the hypotheses. Returns (relative heading, distance).
+std::pair<double, double> SafestMove(const OccupancyGrid& grid,
+                                     const std::vector<geometry::Pose2>& hypotheses, double max_m) {
+  std::pair<double, double> best{0.0, 0.0};
+  for (int deg : {0, 45, -45, 90, -90, 135, -135, 180}) {
+    const double heading = deg * M_PI / 180.0;
+    double run = max_m;
+    for (const geometry::Pose2& h : hypotheses) {
+      const Eigen::Vector2d from(h.x, h.y);
+      const Eigen::Vector2d along(std::cos(h.yaw + heading), std::sin(h.yaw + heading));
+      double free = 0.0;
+      while (free + 0.02 <= run && grid.SafeAt(from + (free + 0.02) * along)) free += 0.02;
+      run = std::min(run, free);
+    }
+    if (run > best.second + 0.04) best = {heading, run};  // a clearly longer run, else the turn
+  }
+  return best;
+}
+
+geometry::Pose2 Moved(const geometry::Pose2& h, double heading, double distance) {
+  const double yaw = geometry::WrapAngle(h.yaw + heading);
+  return {h.x + distance * std::cos(yaw), h.y + distance * std::sin(yaw), yaw};
+}
+
+}  // namespace
+
+LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const MapView& map,
+                             const LookOptions& options) {
+  LookResult result;
+  Stop stop;
+  result.status = LookFromHere(robot, detect, map, options, true, result, stop);
+  std::optional<OccupancyGrid> grid;
+  while (result.status.ok() && stop.decision.verdict == Relocalisation::Verdict::kAmbiguous) {
+    // The places still possible, and where each would be after the next action.
+    std::vector<geometry::Pose2> hypotheses;
+    for (const Candidate& c : stop.decision.candidates) {
+      if (c.score > stop.decision.candidates.front().score - options.relocalise.min_margin)
+        hypotheses.push_back(c.pose);
+    }
+    double drift = options.turn_drift_m;
+    if (result.half_turns < options.max_half_turns) {
+      const double quarter_s = SecondsFor(options.tables.turn, M_PI / 2);
+      for (int k = 0; k < 2 && result.status.ok(); ++k)
+        result.status = robot.drive().Run(hal::Motion::kTurnLeft, hal::Seconds(quarter_s));
+      ++result.half_turns;
+      result.log.push_back("still ambiguous: a half turn in place to see the rest of the room");
+      for (geometry::Pose2& h : hypotheses) h = Moved(h, M_PI, 0.0);
+    } else if (result.moves < options.max_moves && !map.layout.walls.empty()) {
+      // Moving on an unsure pose is refused, except along a line that is safe whichever of the
+      // possible places the robot is at: from there the room looks different.
+      if (!grid) grid.emplace(map.layout, options.grid);
+      const auto [heading, run] = SafestMove(*grid, hypotheses, options.max_move_m);
+      if (run < options.min_move_m) {
+        result.log.push_back("still ambiguous, and no move is safe from every possible place");
+        break;
+      }
+      const double turn_s = SecondsFor(options.tables.turn, std::abs(heading));
+      if (std::abs(heading) > 1e-9) {
+        result.status = robot.drive().Run(
+            heading > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight, hal::Seconds(turn_s));
+      }
+      const double advance_s = options.tables.advance.LongestStepWithin(run * 0.8);
+      if (result.status.ok())
+        result.status = robot.drive().Run(hal::Motion::kForward, hal::Seconds(advance_s));
+      ++result.moves;
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "still ambiguous: turn %.0f deg and advance %.0f cm, a move safe from all %zu "
+                    "possible places",
+                    heading * 180.0 / M_PI, 100 * options.tables.advance.AmountFor(advance_s),
+                    hypotheses.size());
+      result.log.push_back(text);
+      for (geometry::Pose2& h : hypotheses)
+        h = Moved(h, heading, options.tables.advance.AmountFor(advance_s));
+      drift = options.move_drift_m;
+    } else {
+      break;
+    }
+    if (!result.status.ok()) break;
+    stop = Stop{};
+    result.status = LookFromHere(robot, detect, map, options, false, result, stop);
+    // The answer now must be one of the places possible before the action, carried through it.
+    const Candidate* chosen = stop.decision.chosen();
+    if (chosen && std::none_of(hypotheses.begin(), hypotheses.end(), [&](const geometry::Pose2& h) {
+          return std::hypot(h.x - chosen->pose.x, h.y - chosen->pose.y) < drift;
+        })) {
+      stop.decision.verdict = Relocalisation::Verdict::kAmbiguous;
+      stop.decision.why += "; but that is none of the places possible before";
+    }
+  }
+  if (robot.pan().Angle() != 0.0 && result.status.ok()) result.status = robot.pan().SetAngle(0.0);
+  if (!result.status.ok()) {
+    result.log.push_back("stopped: " + result.status.ToString());
+    stop.decision.verdict = Relocalisation::Verdict::kNoMatch;
+    stop.decision.why = "the robot failed while looking: " + result.status.ToString();
+  }
+  result.decision = std::move(stop.decision);
+  result.sightings = std::move(stop.sightings);
+  result.pans_rad = std::move(stop.pans);
+  return result;
+}
+
+}  // namespace otslam::navigate

@@ -1,0 +1,42 @@
+# Navigation's thresholds, tolerances and motion tables for the simulated K0073
+# (core/navigate/navigate_options.h). Any key left out keeps its default. Thesis values are
+# marked with their source; the rest are ours.
+
+# The camera on the robot: robots/k0073.yaml (0.06 m ahead of the base, 0.13 m up, the optical
+# centre on the pan axis as sim/camera_mount.h places it).
+camera_mount: {forward_m: 0.06, pan_axis_forward_m: 0.06, height_m: 0.13}
+
+# Walls and boxes rebuilt from the map's markers (Fig. 4.3's drawing): the arena's boxes are
+# 0.20 m (worlds/thesis-arena.yaml).
+layout: {wall_marker_id: 1, same_wall_deg: 20, same_wall_offset_m: 0.06, wall_reach_m: 1.0,
+         wall_overhang_m: 0.30, box_side_m: 0.20}
+
+# The robot turns in place, so it needs a disc: half the diagonal of its 0.23 x 0.15 m chassis
+# (0.137 m), plus a margin for the map's and the motions' errors.
+grid: {cell_m: 0.02, robot_radius_m: 0.14, safety_margin_m: 0.03}
+
+plan: {preferred_clearance_m: 0.30, clearance_weight: 2.0, max_leg_m: 1.0}
+
+# The constellation match (core/navigate/relocalise.h).
+relocalise: {match_gate_m: 0.15, facing_gate_deg: 40, min_matched: 2, min_margin: 1.0,
+             miss_cost: 0.5, expect_max_range_m: 1.2, expect_min_range_m: 0.30,
+             expect_facing_deg: 45}
+
+# The pan sweep of the thesis's future work (section 5.1): -90 ... 90 degrees in 30-degree steps.
+look: {sweep_pans_deg: [-90, -60, -30, 0, 30, 60, 90], sure_matched: 3, max_half_turns: 1,
+       max_moves: 2, min_move_m: 0.12, max_move_m: 0.50}
+
+# Algorithm 1: arrived within 10 cm; the variable advance takes the longest step of the advance
+# table not beyond the remaining distance. The constant advance's 0.2 s is ours.
+follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tolerance_deg: 6,
+         adapt_gains: true, track_gate_m: 0.25, track_min_matched: 2, max_steps: 150}
+
+# What the simulated robot's primitives do, measured on it (nominal battery, open floor, five
+# runs per duration; tests/navigate/motion_tables_test.cc checks they still hold). Its straight
+# advance matches the thesis's Table 3.5 within its spread; its turn in place is about 1.6 to 1.9
+# times Table 3.3's, so the thesis's table would overshoot every turn.
+tables:
+  advance_m: [[0.1, 0.0436], [0.2, 0.0832], [0.3, 0.1323], [0.4, 0.1853], [0.5, 0.2362],
+              [0.6, 0.2799], [0.8, 0.3728], [1.0, 0.4764]]
+  turn_deg: [[0.1, 12.7], [0.2, 37.0], [0.3, 57.8], [0.4, 77.5], [0.5, 96.0], [0.6, 117.8],
+             [0.8, 159.2], [1.0, 202.5]]
