@@ -16,8 +16,9 @@ LookOptions DefaultLookOptions() {
 }
 
 bool LookOptions::IsValid(std::string* error) const {
-  if (sweep_pans_rad.empty() || sure_matched < 1 || max_half_turns < 0 || !(turn_drift_m > 0.0) || max_moves < 0 ||
-      !(max_move_m >= min_move_m) || !(min_move_m > 0.0) || !(move_drift_m > 0.0)) {
+  if (sweep_pans_rad.empty() || sure_matched < 1 || max_half_turns < 0 || !(turn_drift_m > 0.0) ||
+      max_moves < 0 || !(max_move_m >= min_move_m) || !(min_move_m > 0.0) ||
+      !(move_drift_m > 0.0)) {
     *error =
         "look: at least one sweep pan, sure_matched at least 1, max_half_turns not negative, "
         "turn_drift_m positive, max_moves not "
@@ -89,8 +90,9 @@ hal::Status LookFromHere(hal::Robot& robot, const Detector& detect, const MapVie
 namespace {
 
 // Of the headings around the robot, the one along which it can advance farthest (up to
-// `max_m`) whichever of `hypotheses` is true: the free run along it on the grid, taken at its
-// shortest over the hypotheses. Returns (relative heading, distance).
+// `max_m`) whichever of `hypotheses` is true: the free run on the grid, taken at its shortest
+// over the hypotheses and over lines 15 degrees either side (the turn before it is timed, not
+// measured). Returns (relative heading, distance).
 std::pair<double, double> SafestMove(const OccupancyGrid& grid,
                                      const std::vector<geometry::Pose2>& hypotheses, double max_m) {
   std::pair<double, double> best{0.0, 0.0};
@@ -98,11 +100,13 @@ std::pair<double, double> SafestMove(const OccupancyGrid& grid,
     const double heading = deg * M_PI / 180.0;
     double run = max_m;
     for (const geometry::Pose2& h : hypotheses) {
-      const Eigen::Vector2d from(h.x, h.y);
-      const Eigen::Vector2d along(std::cos(h.yaw + heading), std::sin(h.yaw + heading));
-      double free = 0.0;
-      while (free + 0.02 <= run && grid.SafeAt(from + (free + 0.02) * along)) free += 0.02;
-      run = std::min(run, free);
+      for (double spread : {-15.0, 0.0, 15.0}) {
+        const double yaw = h.yaw + heading + spread * M_PI / 180.0;
+        const Eigen::Vector2d from(h.x, h.y), along(std::cos(yaw), std::sin(yaw));
+        double free = 0.0;
+        while (free + 0.02 <= run && grid.SafeAt(from + (free + 0.02) * along)) free += 0.02;
+        run = std::min(run, free);
+      }
     }
     if (run > best.second + 0.04) best = {heading, run};  // a clearly longer run, else the turn
   }
@@ -146,24 +150,23 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
         result.log.push_back("still ambiguous, and no move is safe from every possible place");
         break;
       }
-      const double turn_s = SecondsFor(options.tables.turn, std::abs(heading));
       if (std::abs(heading) > 1e-9) {
-        result.status = robot.drive().Run(
-            heading > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight, hal::Seconds(turn_s));
+        result.status =
+            robot.drive().Run(heading > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight,
+                              hal::Seconds(SecondsFor(options.tables.turn, std::abs(heading))));
       }
       const double advance_s = options.tables.advance.LongestStepWithin(run * 0.8);
       if (result.status.ok())
         result.status = robot.drive().Run(hal::Motion::kForward, hal::Seconds(advance_s));
       ++result.moves;
+      const double advanced = options.tables.advance.AmountFor(advance_s);
       char text[160];
       std::snprintf(text, sizeof text,
                     "still ambiguous: turn %.0f deg and advance %.0f cm, a move safe from all %zu "
                     "possible places",
-                    heading * 180.0 / M_PI, 100 * options.tables.advance.AmountFor(advance_s),
-                    hypotheses.size());
+                    heading * 180.0 / M_PI, 100 * advanced, hypotheses.size());
       result.log.push_back(text);
-      for (geometry::Pose2& h : hypotheses)
-        h = Moved(h, heading, options.tables.advance.AmountFor(advance_s));
+      for (geometry::Pose2& h : hypotheses) h = Moved(h, heading, advanced);
       drift = options.move_drift_m;
     } else {
       break;
@@ -171,13 +174,25 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
     if (!result.status.ok()) break;
     stop = Stop{};
     result.status = LookFromHere(robot, detect, map, options, false, result, stop);
-    // The answer now must be one of the places possible before the action, carried through it.
-    const Candidate* chosen = stop.decision.chosen();
-    if (chosen && std::none_of(hypotheses.begin(), hypotheses.end(), [&](const geometry::Pose2& h) {
-          return std::hypot(h.x - chosen->pose.x, h.y - chosen->pose.y) < drift;
-        })) {
-      stop.decision.verdict = Relocalisation::Verdict::kAmbiguous;
-      stop.decision.why += "; but that is none of the places possible before";
+    // What this stop allows must also be one of the places possible before the action, carried
+    // through it: the others contradict what was seen before.
+    std::vector<Candidate>& candidates = stop.decision.candidates;
+    const size_t before = candidates.size();
+    candidates.erase(
+        std::remove_if(candidates.begin(), candidates.end(),
+                       [&](const Candidate& c) {
+                         return std::none_of(
+                             hypotheses.begin(), hypotheses.end(), [&](const geometry::Pose2& h) {
+                               return std::hypot(h.x - c.pose.x, h.y - c.pose.y) < drift;
+                             });
+                       }),
+        candidates.end());
+    if (candidates.size() < before) {
+      Decide(stop.decision, options.relocalise);
+      char text[96];
+      std::snprintf(text, sizeof text, "%zu of %zu candidates contradict the earlier looks: ",
+                    before - candidates.size(), before);
+      result.log.push_back(text + stop.decision.why);
     }
   }
   if (robot.pan().Angle() != 0.0 && result.status.ok()) result.status = robot.pan().SetAngle(0.0);

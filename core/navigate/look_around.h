@@ -66,7 +66,7 @@ struct LookResult {
   Relocalisation decision;  // of the last stop looked from
   int photos = 0;
   int half_turns = 0;
-  int moves = 0;  // safe moves made while ambiguous
+  int moves = 0;                           // safe moves made while ambiguous
   hal::Status status = hal::Status::Ok();  // a HAL failure ends the look (decision: no match)
   std::vector<std::string> log;            // one line per step, for the report
   // Every photo's sightings at the deciding stop (change detection compares them to the map).

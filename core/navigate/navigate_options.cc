@@ -90,7 +90,8 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     LookOptions& l = fo.look;
     if (auto pans = f->Optional("sweep_pans_deg")) {
       l.sweep_pans_rad.clear();
-      for (const io::YamlField& p : pans->Elements()) l.sweep_pans_rad.push_back(p.Number(-90, 90) * kDeg);
+      for (const io::YamlField& p : pans->Elements())
+        l.sweep_pans_rad.push_back(p.Number(-90, 90) * kDeg);
     }
     l.sure_matched = f->IntegerOr("sure_matched", l.sure_matched);
     l.max_half_turns = f->IntegerOr("max_half_turns", l.max_half_turns);
@@ -106,7 +107,7 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
                        "max_steps"});
     if (auto a = f->Optional("advance"))
       fo.advance = a->Choice({"constant", "variable"}) == "constant" ? AdvanceMode::kConstant
-                                                                      : AdvanceMode::kVariable;
+                                                                     : AdvanceMode::kVariable;
     fo.constant_advance_s = f->PositiveNumberOr("constant_advance_s", fo.constant_advance_s);
     fo.arrive_m = f->PositiveNumberOr("arrive_m", fo.arrive_m);
     fo.heading_tolerance_rad = DegreesOr(*f, "heading_tolerance_deg", fo.heading_tolerance_rad);

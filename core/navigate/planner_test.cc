@@ -50,7 +50,8 @@ TEST(Layout, NoisyMarkersStillCloseTheRoom) {
 }
 
 TEST(OccupancyGrid, InflatesByTheRobotRadius) {
-  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}),
+                           GridOptions{});
   const double need = GridOptions{}.robot_radius_m + GridOptions{}.safety_margin_m;
   EXPECT_TRUE(grid.SafeAt({1.0, 0.25}));    // 0.25 m from the south wall, 0.25 from the boxes
   EXPECT_FALSE(grid.SafeAt({1.0, 0.10}));   // 0.10 m from the south wall
@@ -63,7 +64,8 @@ TEST(OccupancyGrid, InflatesByTheRobotRadius) {
 }
 
 TEST(Planner, ShortestSafePathAroundTheBoxes) {
-  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}),
+                           GridOptions{});
   const Eigen::Vector2d start(0.35, 0.6), goal(1.65, 0.6);  // the boxes lie between them
   const Plan plan = PlanPath(grid, start, goal, PlanOptions{});
   ASSERT_TRUE(plan.found) << plan.why;
@@ -82,7 +84,8 @@ TEST(Planner, ShortestSafePathAroundTheBoxes) {
 }
 
 TEST(Planner, StraightWhenNothingIsInTheWay) {
-  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}),
+                           GridOptions{});
   const Plan plan = PlanPath(grid, {0.3, 0.25}, {1.0, 0.25}, PlanOptions{});
   ASSERT_TRUE(plan.found) << plan.why;
   EXPECT_EQ(plan.waypoints.size(), 1u);
@@ -90,7 +93,8 @@ TEST(Planner, StraightWhenNothingIsInTheWay) {
 }
 
 TEST(Planner, RefusesAGoalInAnObstacleAndLeavesAWall) {
-  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}), GridOptions{});
+  const OccupancyGrid grid(LayoutFromMarkers(testing::ThesisArena(), LayoutOptions{}),
+                           GridOptions{});
   const Plan into_box = PlanPath(grid, {0.3, 0.3}, {0.7, 0.6}, PlanOptions{});
   EXPECT_FALSE(into_box.found);
   EXPECT_NE(into_box.why.find("goal (70, 60) cm"), std::string::npos) << into_box.why;

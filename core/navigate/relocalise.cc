@@ -10,8 +10,7 @@
 namespace otslam::navigate {
 
 std::vector<SeenMarker> SeenInPhoto(const std::vector<markers::MarkerDetection>& detections,
-                                    const localise::CameraMount& mount, double pan_rad,
-                                    int photo) {
+                                    const localise::CameraMount& mount, double pan_rad, int photo) {
   std::vector<SeenMarker> seen;
   const Eigen::Isometry3d T_base_camera = localise::BaseFromCamera(mount, pan_rad);
   for (const markers::MarkerDetection& d : detections) {
@@ -39,10 +38,11 @@ std::vector<SeenMarker> MergeSightings(const std::vector<SeenMarker>& seen, doub
 }
 
 bool RelocaliseOptions::IsValid(std::string* error) const {
-  if (!(same_marker_m > 0.0) || !(match_gate_m > 0.0) || !(facing_gate_rad > 0.0) || !(same_pose_m > 0.0) ||
-      !(same_pose_rad > 0.0) || min_matched < 1 || !(min_margin >= 0.0) || !(miss_cost >= 0.0) ||
-      !(expect_max_range_m > expect_min_range_m) || !(expect_min_range_m >= 0.0) ||
-      !(expect_facing_rad > 0.0 && expect_facing_rad < M_PI / 2) || !(expect_margin_px >= 0.0)) {
+  if (!(same_marker_m > 0.0) || !(match_gate_m > 0.0) || !(facing_gate_rad > 0.0) ||
+      !(same_pose_m > 0.0) || !(same_pose_rad > 0.0) || min_matched < 1 || !(min_margin >= 0.0) ||
+      !(miss_cost >= 0.0) || !(expect_max_range_m > expect_min_range_m) ||
+      !(expect_min_range_m >= 0.0) || !(expect_facing_rad > 0.0 && expect_facing_rad < M_PI / 2) ||
+      !(expect_margin_px >= 0.0)) {
     *error =
         "relocalise: gates and tolerances positive, min_matched at least 1, expect ranges "
         "ordered, expect_facing below 90 degrees";
@@ -141,7 +141,8 @@ geometry::Pose2 Refine(const geometry::Pose2& pose, const std::vector<std::pair<
                        const std::vector<SeenMarker>& seen,
                        const std::vector<MapMarkerPose>& map_markers) {
   if (matches.empty()) return pose;
-  if (matches.size() == 1) return PoseFromPair(seen[matches[0].first], map_markers[matches[0].second]);
+  if (matches.size() == 1)
+    return PoseFromPair(seen[matches[0].first], map_markers[matches[0].second]);
   Eigen::Vector2d a_mean = Eigen::Vector2d::Zero(), b_mean = Eigen::Vector2d::Zero();
   for (const auto& [s, m] : matches) {
     a_mean += FloorXY(seen[s].T_base_marker);
@@ -297,16 +298,22 @@ Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
   std::stable_sort(scored.begin(), scored.end(), Better);
   result.candidates = std::move(scored);
 
+  Decide(result, options);
+  return result;
+}
+
+void Decide(Relocalisation& result, const RelocaliseOptions& options) {
   char text[256];
   if (result.candidates.empty() || result.candidates.front().matched < options.min_matched) {
     result.verdict = Relocalisation::Verdict::kNoMatch;
     std::snprintf(text, sizeof text,
                   "no match: %zu markers seen, at most %d of them fit the map at any pose (%d "
                   "needed)",
-                  seen.size(), result.candidates.empty() ? 0 : result.candidates.front().matched,
+                  result.seen.size(),
+                  result.candidates.empty() ? 0 : result.candidates.front().matched,
                   options.min_matched);
     result.why = text;
-    return result;
+    return;
   }
   const Candidate& best = result.candidates.front();
   if (result.candidates.size() > 1 &&
@@ -317,20 +324,19 @@ Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
                   "ambiguous: %s (%d matched, %d missed) and %s (%d matched, %d missed) explain "
                   "the %zu markers seen about equally well (scores %.1f and %.1f)",
                   PoseText(best.pose).c_str(), best.matched, best.missed,
-                  PoseText(rival.pose).c_str(), rival.matched, rival.missed, seen.size(),
+                  PoseText(rival.pose).c_str(), rival.matched, rival.missed, result.seen.size(),
                   best.score, rival.score);
     result.why = text;
-    return result;
+    return;
   }
   result.verdict = Relocalisation::Verdict::kLocalised;
   std::snprintf(text, sizeof text,
                 "localised at %s: %d of %zu markers seen matched (residual %.1f cm), %d missed; "
                 "score %.1f, next best %.1f",
-                PoseText(best.pose).c_str(), best.matched, seen.size(), 100 * best.residual_m,
-                best.missed, best.score,
+                PoseText(best.pose).c_str(), best.matched, result.seen.size(),
+                100 * best.residual_m, best.missed, best.score,
                 result.candidates.size() > 1 ? result.candidates[1].score : 0.0);
   result.why = text;
-  return result;
 }
 
 }  // namespace otslam::navigate

@@ -23,14 +23,13 @@ namespace otslam::navigate {
 // One detection taken into the robot's base frame (the photos of one stop differ only in pan).
 struct SeenMarker {
   int id = 1;
-  int photo = 0;          // the photo's number
-  double pan_rad = 0.0;   // the camera pan it was seen at
-  double range_m = 0.0;   // camera to marker
+  int photo = 0;         // the photo's number
+  double pan_rad = 0.0;  // the camera pan it was seen at
+  double range_m = 0.0;  // camera to marker
   Eigen::Isometry3d T_base_marker = Eigen::Isometry3d::Identity();
 };
 std::vector<SeenMarker> SeenInPhoto(const std::vector<markers::MarkerDetection>& detections,
-                                    const localise::CameraMount& mount, double pan_rad,
-                                    int photo);
+                                    const localise::CameraMount& mount, double pan_rad, int photo);
 
 // One physical marker is often in two photos of a sweep: sightings of one ID closer than
 // `same_marker_m` (robot frame, floor) are one marker, kept as its nearest sighting (the most
@@ -75,7 +74,7 @@ struct Candidate {
 struct Relocalisation {
   enum class Verdict { kLocalised, kAmbiguous, kNoMatch };
   Verdict verdict = Verdict::kNoMatch;
-  std::string why;                   // for a person: what was decided, and why
+  std::string why;                    // for a person: what was decided, and why
   std::vector<SeenMarker> seen;       // the sightings merged: what Candidate::matches index
   std::vector<Candidate> candidates;  // distinct answers, best first
   const Candidate* chosen() const {
@@ -95,6 +94,11 @@ struct ViewModel {
 Relocalisation Relocalise(const std::vector<SeenMarker>& seen,
                           const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
                           const ViewModel& view, const RelocaliseOptions& options);
+
+// The verdict on `result.candidates` (best first): no match when the best explains fewer than
+// min_matched markers, ambiguous when another scores within min_margin of it. Relocalise ends
+// with it; callers that drop candidates (for contradicting earlier evidence) decide again.
+void Decide(Relocalisation& result, const RelocaliseOptions& options);
 
 // The robot pose and the markers matched at it, for any pose (a known or predicted one): the
 // scoring Relocalise applies to each candidate, without the search. Used after every stop.

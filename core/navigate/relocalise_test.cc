@@ -71,8 +71,7 @@ TEST(Relocalise, TwoWallMarkersOfASymmetricRoomAreAmbiguous) {
   const geometry::Pose2 truth{1.45, 0.6, 0.0};
   std::vector<SeenMarker> seen;
   for (int key : {3, 4}) {
-    const Eigen::Isometry3d T_base_marker =
-        truth.ToIsometry3().inverse() * arena[key].T_map_marker;
+    const Eigen::Isometry3d T_base_marker = truth.ToIsometry3().inverse() * arena[key].T_map_marker;
     seen.push_back({1, 1, 0.0, T_base_marker.translation().norm(), T_base_marker});
   }
   const Relocalisation r = Relocalise(seen, arena, LayoutFromMarkers(arena, LayoutOptions{}),
@@ -136,7 +135,8 @@ TEST(Relocalise, PanSweepsFindTheTruthFromRandomPoses) {
     }
   }
   // What is left ambiguous is the middle of the room, between the boxes, where the box markers
-  // are too close or edge-on: measured 16 of 20, the four refusals all in the gap between the boxes.
+  // are too close or edge-on: measured 16 of 20, the four refusals all in the gap between the
+  // boxes.
   EXPECT_GE(localised, 16);
   EXPECT_LT(first_sweep, localised);  // the half turn was needed at least once
 }

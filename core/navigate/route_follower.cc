@@ -38,7 +38,11 @@ double SecondsFor(const explore::MotionTable& table, double amount) {
 
 RouteFollower::RouteFollower(hal::Robot& robot, Detector detect, const MapView& map,
                              const OccupancyGrid* grid, FollowOptions options)
-    : robot_(robot), detect_(std::move(detect)), map_(map), grid_(grid), options_(std::move(options)) {
+    : robot_(robot),
+      detect_(std::move(detect)),
+      map_(map),
+      grid_(grid),
+      options_(std::move(options)) {
   std::string error;
   assert(options_.IsValid(&error));
 }
@@ -60,8 +64,8 @@ Eigen::Vector2d XY(const geometry::Pose2& p) { return {p.x, p.y}; }
 bool RouteFollower::Move(hal::Motion motion, double seconds, FollowResult& result) {
   const hal::Status status = robot_.drive().Run(motion, hal::Seconds(seconds));
   if (!status.ok()) {
-    result.why = std::string("the robot failed to ") + hal::MotionName(motion) + ": " +
-                 status.ToString();
+    result.why =
+        std::string("the robot failed to ") + hal::MotionName(motion) + ": " + status.ToString();
     return false;
   }
   (motion == hal::Motion::kForward ? result.advances : result.turns) += 1;
@@ -71,8 +75,8 @@ bool RouteFollower::Move(hal::Motion motion, double seconds, FollowResult& resul
 bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& step,
                                FollowResult& result, StopView& stop) {
   // Straight ahead first, then outwards, until enough markers are matched.
-  const std::vector<double> pans = {0.0,          M_PI / 6,  -M_PI / 6, M_PI / 3,
-                                    -M_PI / 3,    M_PI / 2,  -M_PI / 2};
+  const std::vector<double> pans = {0.0,       M_PI / 6, -M_PI / 6, M_PI / 3,
+                                    -M_PI / 3, M_PI / 2, -M_PI / 2};
   // The tables are least sure about turns: a few headings around the prediction are tried.
   const double offsets_deg[] = {0, 10, -10, 20, -20, 30, -30, 45, -45};
   RelocaliseOptions tracking = options_.look.relocalise;
@@ -93,8 +97,8 @@ bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& ste
       geometry::Pose2 guess = predicted;
       guess.yaw = geometry::WrapAngle(guess.yaw + offset * M_PI / 180.0);
       Candidate c = ScorePose(guess, merged, map_.markers, map_.layout, view, tracking);
-      if (c.matched > best.matched || (c.matched == best.matched && c.matched > 0 &&
-                                       c.residual_m < best.residual_m)) {
+      if (c.matched > best.matched ||
+          (c.matched == best.matched && c.matched > 0 && c.residual_m < best.residual_m)) {
         best = std::move(c);
       }
       if (best.matched >= options_.track_min_matched && offset == 0) break;
@@ -177,8 +181,8 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     const bool turn = std::abs(bearing) > options_.heading_tolerance_rad;
     if (turn) {
       step.motion = bearing > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
-      step.seconds = std::max(options_.min_turn_s,
-                              SecondsFor(options_.look.tables.turn, std::abs(bearing) / turn_gain_));
+      step.seconds = std::max(options_.min_turn_s, SecondsFor(options_.look.tables.turn,
+                                                              std::abs(bearing) / turn_gain_));
       const double angle = options_.look.tables.turn.AmountFor(step.seconds) * turn_gain_;
       step.predicted.yaw = geometry::WrapAngle(pose.yaw + (bearing > 0 ? angle : -angle));
     } else {
@@ -212,7 +216,8 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     if (options_.adapt_gains) {
       if (turn) {
         UpdateGain(std::abs(geometry::WrapAngle(step.estimate.yaw - pose.yaw)),
-                   options_.look.tables.turn.AmountFor(step.seconds), turn_gain_, gain_samples_turn_);
+                   options_.look.tables.turn.AmountFor(step.seconds), turn_gain_,
+                   gain_samples_turn_);
       } else {
         UpdateGain((XY(step.estimate) - XY(pose)).norm(),
                    options_.look.tables.advance.AmountFor(step.seconds), advance_gain_,
@@ -236,7 +241,8 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
   result.reached = !failed && w >= waypoints.size();
   if (result.reached) {
     char text[128];
-    std::snprintf(text, sizeof text, "reached the last waypoint in %zu motions (%d advances, %d turns)",
+    std::snprintf(text, sizeof text,
+                  "reached the last waypoint in %zu motions (%d advances, %d turns)",
                   result.steps.size(), result.advances, result.turns);
     result.why = text;
   }

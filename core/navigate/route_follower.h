@@ -72,9 +72,9 @@ struct FollowResult {
   int advances = 0, turns = 0, photos = 0, replans = 0, full_relocalisations = 0;
   double robot_seconds = 0.0;  // clock spent on the route
   std::vector<FollowStep> steps;
-  std::vector<geometry::Pose2> trajectory;             // estimated, at every stop
-  std::vector<std::vector<Eigen::Vector2d>> routes;    // the waypoints, first and after replans
-  std::vector<std::vector<Eigen::Vector2d>> paths;     // the planned paths (when planned)
+  std::vector<geometry::Pose2> trajectory;           // estimated, at every stop
+  std::vector<std::vector<Eigen::Vector2d>> routes;  // the waypoints, first and after replans
+  std::vector<std::vector<Eigen::Vector2d>> paths;   // the planned paths (when planned)
   geometry::Pose2 final_pose;
   double turn_gain = 1.0, advance_gain = 1.0;  // as last adapted
 };
@@ -87,8 +87,8 @@ class RouteFollower {
   // `grid` may be null: a hand-given route is then followed as given, never replanned.
   // The map and grid are read again after an observer reports a change. Precondition:
   // options.IsValid().
-  RouteFollower(hal::Robot& robot, Detector detect, const MapView& map,
-                const OccupancyGrid* grid, FollowOptions options);
+  RouteFollower(hal::Robot& robot, Detector detect, const MapView& map, const OccupancyGrid* grid,
+                FollowOptions options);
   void SetStopObserver(StopObserver observer) { observer_ = std::move(observer); }
 
   // From `start` (a pose relocalisation found) through `waypoints` in order. With a grid and

@@ -6,7 +6,7 @@ namespace otslam::navigate::testing {
 
 MapMarkerPose Marker(int key, int id, double x, double y, double facing_yaw) {
   const Eigen::Vector3d z(-std::cos(facing_yaw), -std::sin(facing_yaw), 0.0);  // into the wall
-  const Eigen::Vector3d down(0, 0, -1);                                          // y, as printed
+  const Eigen::Vector3d down(0, 0, -1);                                        // y, as printed
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear().col(0) = down.cross(z);
   T.linear().col(1) = down;

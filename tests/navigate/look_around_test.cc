@@ -2,11 +2,12 @@
 // random poses, photographs with its rendered camera, turns and moves as LookAndRelocalise
 // decides, and must find where it is within 5 cm and 5 degrees from at least 9 of them, and never
 // be confidently wrong (issue 7's quality bar). The map is the world's own markers.
+#include "core/navigate/look_around.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "core/navigate/look_around.h"
 #include "core/navigate/navigate_options.h"
 #include "tests/navigate/sim_rig.h"
 
@@ -34,13 +35,18 @@ TEST(LookAround, NineOfTenRandomPosesNeverConfidentlyWrong) {
     do {
       start = {x(pick), y(pick), yaw(pick)};
     } while (!grid.SafeAt({start.x, start.y}));
-    rig.sim().PlaceRobot(start);
-    const size_t collisions = rig.sim().ground_truth().collisions.size();
+    rig.robot().PlaceRobot(start);
+    const size_t collisions = rig.robot().ground_truth().collisions.size();
     const navigate::LookResult look =
-        navigate::LookAndRelocalise(rig, rig.Detector(), map, options.follow.look);
+        navigate::LookAndRelocalise(rig.robot(), rig.Detector(), map, options.follow.look);
     ASSERT_TRUE(look.status.ok()) << look.status.ToString();
-    const geometry::Pose2 truth = rig.sim().ground_truth().pose;
-    EXPECT_EQ(rig.sim().ground_truth().collisions.size(), collisions) << "collided while looking";
+    const geometry::Pose2 truth = rig.robot().ground_truth().pose;
+    for (size_t k = collisions; k < rig.robot().ground_truth().collisions.size(); ++k) {
+      const sim::Collision& c = rig.robot().ground_truth().collisions[k];
+      ADD_FAILURE() << "collided while looking: " << c.what << " at (" << c.point.x() << ", "
+                    << c.point.y() << "), " << c.speed_mps << " m/s";
+    }
+    for (const std::string& line : look.log) std::printf("  %s\n", line.c_str());
     std::printf("pose %d from (%.2f, %.2f, %.0f deg), %d photos, %d half turns, %d moves: %s\n",
                 trial, start.x, start.y, start.yaw * 180 / M_PI, look.photos, look.half_turns,
                 look.moves, look.decision.why.c_str());
