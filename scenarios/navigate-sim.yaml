@@ -24,19 +24,20 @@ relocalise: {match_gate_m: 0.15, facing_gate_deg: 40, min_matched: 2, min_margin
 
 # The pan sweep of the thesis's future work (section 5.1): -90 ... 90 degrees in 30-degree steps.
 look: {sweep_pans_deg: [-90, -60, -30, 0, 30, 60, 90], sure_matched: 3, max_half_turns: 1,
-       max_moves: 2, min_move_m: 0.12, max_move_m: 0.50}
+       max_moves: 3, min_move_m: 0.12, max_move_m: 0.50}
 
 # Algorithm 1: arrived within 10 cm; the variable advance takes the longest step of the advance
 # table not beyond the remaining distance. The constant advance's 0.2 s is ours.
 follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tolerance_deg: 6,
          adapt_gains: true, track_gate_m: 0.25, track_min_matched: 2, max_steps: 150}
 
-# What the simulated robot's primitives do, measured on it (nominal battery, open floor, five
-# runs per duration; tests/navigate/motion_tables_test.cc checks they still hold). Its straight
-# advance matches the thesis's Table 3.5 within its spread; its turn in place is about 1.6 to 1.9
-# times Table 3.3's, so the thesis's table would overshoot every turn.
+# What the simulated robot's primitives do, measured on it (robots/k0073.yaml as fitted by
+# `otslam fit-motion`, nominal battery, open floor, five runs per duration from rest; turns the
+# mean of left and right). tests/navigate/motion_tables_test.cc checks they still hold. With the
+# fitted model they lie close to the thesis's Table 3.5 (advance) and Table 3.3 (turn), as they
+# should; a real robot would put its own measured tables here.
 tables:
-  advance_m: [[0.1, 0.0436], [0.2, 0.0832], [0.3, 0.1323], [0.4, 0.1853], [0.5, 0.2362],
-              [0.6, 0.2799], [0.8, 0.3728], [1.0, 0.4764]]
-  turn_deg: [[0.1, 12.7], [0.2, 37.0], [0.3, 57.8], [0.4, 77.5], [0.5, 96.0], [0.6, 117.8],
-             [0.8, 159.2], [1.0, 202.5]]
+  advance_m: [[0.1, 0.0185], [0.2, 0.0619], [0.3, 0.1266], [0.4, 0.1803], [0.5, 0.2306],
+              [0.6, 0.2767], [0.8, 0.3934], [1.0, 0.5148]]
+  turn_deg: [[0.1, 9.74], [0.2, 23.23], [0.3, 37.83], [0.4, 55.49], [0.5, 70.13], [0.6, 87.50],
+             [0.8, 119.80], [1.0, 152.77]]

@@ -43,7 +43,7 @@ struct LookOptions {
   // safe (on the grid, inflated by the robot's radius) from every place still possible, of at
   // least `min_move_m` and at most `max_move_m`, then another sweep; its answer must lie within
   // `move_drift_m` of where one of those places would have taken the robot.
-  int max_moves = 2;
+  int max_moves = 3;
   double min_move_m = 0.12;
   double max_move_m = 0.50;
   double move_drift_m = 0.30;

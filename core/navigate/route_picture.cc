@@ -32,7 +32,8 @@ void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
   cairo_paint(cr);
   const Eigen::Vector2d origin = grid.origin();
   const auto px = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d((p.x() - origin.x()) * scale, top + plot_h - (p.y() - origin.y()) * scale);
+    return Eigen::Vector2d((p.x() - origin.x()) * scale,
+                           top + plot_h - (p.y() - origin.y()) * scale);
   };
   // The grid: occupied black, unsafe for the robot's centre grey.
   const double side = cell * scale;

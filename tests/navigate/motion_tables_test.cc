@@ -12,7 +12,7 @@ namespace {
 
 const std::filesystem::path kSource = OTSLAM_SOURCE_DIR;
 
-TEST(MotionTables, TheSimulatedRobotMatchesTheNavigationConfig) {
+TEST(NavigationMotionTables, TheSimulatedRobotMatchesTheConfig) {
   const navigate::NavigateOptions options = navigate::LoadNavigateOptions(
       io::YamlField::LoadFile(kSource / "scenarios/navigate-sim.yaml"));
   testing::SimRig rig(kSource / "worlds/open-floor.yaml");
