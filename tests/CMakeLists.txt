@@ -26,3 +26,13 @@ add_dependencies(cli_markers_calibrate_test otslam)
 if(TARGET otslam_sim)
   add_subdirectory(navigate)
 endif()
+
+# The mission end to end with the real simulator, detector, map and optimisers (two seeds and a
+# killed run; the 20-seed sweep is bench/mission_sweep). Runs the program itself (fork, exec,
+# SIGKILL), so not under a cross-build emulator.
+if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
+  otslam_test(scenario_run_test SOURCES scenario_run_test.cc LINK otslam_core LABELS scenario
+              TIMEOUT 900)
+  target_compile_definitions(scenario_run_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+  add_dependencies(scenario_run_test otslam)
+endif()

@@ -115,7 +115,7 @@ nlohmann::json ReportJson(const RunReport& r) {
   j["version"] = 1;
   j["scenario"] = r.scenario;
   j["backend"] = r.backend;
-  j["seed"] = r.seed;
+  j["seed"] = r.seed ? nlohmann::json(*r.seed) : nlohmann::json(nullptr);
   j["resumed"] = r.resumed;
   j["markers_mapped"] = r.markers_mapped;
   j["markers_true"] = r.markers_true;
@@ -137,10 +137,11 @@ nlohmann::json ReportJson(const RunReport& r) {
 std::string ReportMarkdown(const RunReport& r) {
   std::ostringstream md;
   md << "# Run report: " << r.scenario << "\n\n";
-  md << "Backend `" << r.backend << "`, seed " << r.seed << (r.resumed ? ", resumed" : "") << ". "
-     << (r.completed ? "Completed" : "Not completed") << ": " << r.end_reason << ". " << r.images
-     << " photos in " << Format("%.1f", r.robot_seconds) << " s of robot time ("
-     << Format("%.2f", r.wall_seconds) << " s wall time).\n\n";
+  md << "Backend `" << r.backend << "`, "
+     << (r.seed ? "seed " + std::to_string(*r.seed) : std::string("the scenario's seed"))
+     << (r.resumed ? ", resumed" : "") << ". " << (r.completed ? "Completed" : "Not completed")
+     << ": " << r.end_reason << ". " << r.images << " photos in " << Format("%.1f", r.robot_seconds)
+     << " s of robot time (" << Format("%.2f", r.wall_seconds) << " s wall time).\n\n";
   md << "**Expectations: " << (r.failures.empty() ? "met" : "NOT met") << "**";
   for (const std::string& f : r.failures) md << "\n- " << f;
   md << "\n\n## Table 4.1, this run beside the thesis\n\n";

@@ -38,7 +38,7 @@ struct OptimisationFigures {
 struct RunReport {
   std::string scenario;
   std::string backend;
-  int seed = 0;
+  std::optional<long long> seed;  // --seed; none: the scenario file's own
   bool resumed = false;
   int markers_mapped = 0;
   int markers_true = 0;  // 0 without ground truth

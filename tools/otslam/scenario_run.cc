@@ -235,7 +235,7 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   mission::RunReport report;
   report.scenario = scenario.name;
   report.backend = robot.BackendName();
-  report.seed = request.seed ? static_cast<int>(*request.seed) : 0;
+  report.seed = request.seed;
   report.resumed = resumed;
   report.completed = summary.completed;
   report.end_reason = summary.end_reason;

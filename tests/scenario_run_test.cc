@@ -1,0 +1,153 @@
+// End to end with the real simulator, detector, map and optimisers: `otslam run` on the thesis
+// arena for a few seeds (the full 20-seed sweep is bench/mission_sweep, see the README), bad
+// scenario files, and a run killed with SIGKILL at several points and resumed.
+#include <fcntl.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "core/map/map_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kSource = OTSLAM_SOURCE_DIR;
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("otslam_scenario_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+struct Outcome {
+  int exit_code;
+  std::string output;
+};
+
+Outcome RunOtslam(const std::string& args) {
+  const std::string command = std::string(OTSLAM_BINARY) + " run " + args + " --no-progress 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+nlohmann::json Report(const fs::path& dir) {
+  std::ifstream in(dir / "report.json");
+  return nlohmann::json::parse(in);
+}
+
+// What every seed must do: explore to the end (loop closed) with no collision, end both
+// optimisations below 1 px, exit with the code the report's verdict gives, and leave every file
+// the report lists, with a loadable map.
+void ExpectAWholeRun(int seed, const fs::path& out) {
+  const Outcome run = RunOtslam((kSource / "scenarios/thesis-test1.yaml").string() + " --out " +
+                                out.string() + " --seed " + std::to_string(seed));
+  const nlohmann::json r = Report(out);
+  EXPECT_EQ(run.exit_code, r["expectations_met"].get<bool>() ? 0 : 1) << run.output;
+  EXPECT_TRUE(r["completed"].get<bool>()) << r["end_reason"];
+  EXPECT_EQ(r["collisions"].get<int>(), 0);
+  EXPECT_LT(r["thesis"]["rms_final_px"].get<double>(), 1.0);
+  EXPECT_LT(r["joint"]["rms_final_px"].get<double>(), 1.0);
+  for (const nlohmann::json& file : r["files"]) {
+    EXPECT_TRUE(fs::exists(out / file.get<std::string>())) << file;
+  }
+  for (const char* file : {"map.json", "map_joint.json", "trajectory_est.tum",
+                           "trajectory_true.tum", "map_joint.png", "report.md"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  EXPECT_NO_THROW(otslam::map::LoadMap(out / "map.json"));
+}
+
+// The scenario's own seed, the run the README's demo makes: the joint map is within the issue's
+// bars (2 cm RMS, 5 cm largest, extent within 2 %) and better than the map as built. Whether
+// the run meets all of the scenario's expectations (also its marker count) is the report's
+// verdict and the exit code, checked above; the 20-seed rates are the sweep's (README).
+TEST(ThesisTest1, TheScenariosSeedMapsWithinTheBars) {
+  const fs::path out = Scratch("test1_seed1");
+  ExpectAWholeRun(1, out);
+  const nlohmann::json r = Report(out);
+  const nlohmann::json& joint = r["joint"];
+  EXPECT_LE(joint["marker_error_rms_m"].get<double>(), 0.02);
+  EXPECT_LE(joint["marker_error_max_m"].get<double>(), 0.05);
+  EXPECT_LT(joint["marker_error_rms_m"].get<double>(),
+            r["mapped"]["marker_error_rms_m"].get<double>());
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_NEAR(joint["extent_m"][axis].get<double>() / joint["extent_true_m"][axis].get<double>(),
+                1.0, 0.02);
+  }
+}
+
+TEST(ThesisTest1, AnotherSeedExploresToTheEnd) { ExpectAWholeRun(2, Scratch("test1_seed2")); }
+
+TEST(ScenarioRun, BadScenarioIsExitCodeTwoNamingTheField) {
+  const fs::path dir = Scratch("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "sim: {world: x.yaml}\nmission: {type: wander}\n";
+  const Outcome run = RunOtslam((dir / "bad.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("mission.type"));
+}
+
+// Starts `otslam run` and SIGKILLs it once map.json holds at least `photos` photos.
+bool RunAndKill(const fs::path& scenario, const fs::path& out, int photos) {
+  const pid_t child = fork();
+  if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(OTSLAM_BINARY, OTSLAM_BINARY, "run", scenario.c_str(), "--out", out.c_str(),
+          "--no-progress", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path map = out / "map.json";
+  for (;;) {
+    int status = 0;
+    if (waitpid(child, &status, WNOHANG) == child) return false;  // finished before the kill
+    if (fs::exists(map)) {
+      try {
+        if (static_cast<int>(otslam::map::LoadMap(map).Photos().size()) >= photos) break;
+      } catch (const std::exception&) {
+        ADD_FAILURE() << "a half-written map.json";
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return true;
+}
+
+TEST(ScenarioRun, AKilledRunLeavesALoadableMapAndResumes) {
+  const fs::path scenario = kSource / "scenarios/thesis-test1.yaml";
+  for (int photos : {1, 7, 20}) {
+    const fs::path out = Scratch("kill" + std::to_string(photos));
+    if (!RunAndKill(scenario, out, photos)) {
+      ADD_FAILURE() << "the run ended before " << photos << " photos";
+      continue;
+    }
+    const otslam::map::MarkerMap killed = otslam::map::LoadMap(out / "map.json");
+    EXPECT_GE(static_cast<int>(killed.Photos().size()), photos);
+    const Outcome resumed = RunOtslam(scenario.string() + " --out " + out.string() + " --resume");
+    const nlohmann::json r = Report(out);
+    EXPECT_TRUE(r["resumed"].get<bool>());
+    EXPECT_TRUE(r["completed"].get<bool>()) << r["end_reason"] << "\n" << resumed.output;
+    EXPECT_GE(otslam::map::LoadMap(out / "map.json").Photos().size(), killed.Photos().size());
+  }
+}
+
+}  // namespace
