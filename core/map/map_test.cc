@@ -161,7 +161,7 @@ TEST(MapSynthetic, GridLookupAgreesWithAScanOnALargeMap) {
   std::uniform_real_distribution<double> x(-1.0, 5.0), y(-4.0, 4.0);
   std::uniform_real_distribution<double> reach(0.02, 0.4);
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector2d q(x(rng), y(rng));
+    const Eigen::Vector2d q{x(rng), y(rng)};  // braces: drawn left to right on every compiler
     const double r = reach(rng);
     const MarkerNode* best = nullptr;
     for (const MarkerNode& n : map.Nodes()) {

@@ -105,8 +105,12 @@ markers::MarkerDetection Detect(const SceneOptions& o, int id, int index,
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   for (int j = 0; j < markers::kPointsPerMarker; ++j) {
-    d.points[j] =
-        o.camera.Project(T_camera_marker * points[j]) + Eigen::Vector2d(noise(rng), noise(rng));
+    // Drawn in separate statements: the order of a call's arguments is unspecified (gcc draws
+    // them right to left on x86-64 and left to right on arm), and the scene must not depend on
+    // the compiler. y first is the order the published figures were measured with.
+    const double noise_y = noise(rng);
+    const double noise_x = noise(rng);
+    d.points[j] = o.camera.Project(T_camera_marker * points[j]) + Eigen::Vector2d(noise_x, noise_y);
     d.centroid += d.points[j] / markers::kPointsPerMarker;
     object.emplace_back(points[j].x(), points[j].y(), points[j].z());
     image.emplace_back(d.points[j].x(), d.points[j].y());

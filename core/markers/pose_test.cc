@@ -66,7 +66,7 @@ TEST(Pose, ExactPointsThroughDistortionGiveTheTruePose) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 100; ++trial) {
     const double z = 0.3 + 1.5 * (unit(rng) + 1.0) / 2.0;
-    const Eigen::Vector3d t(0.3 * z * unit(rng), 0.25 * z * unit(rng), z);
+    const Eigen::Vector3d t{0.3 * z * unit(rng), 0.25 * z * unit(rng), z};  // drawn x, y
     const Eigen::Isometry3d truth =
         MakePose({0.9 * unit(rng), 0.9 * unit(rng), M_PI * unit(rng)}, t);
     if ((truth.linear() * Eigen::Vector3d::UnitZ()).dot(t.normalized()) < 0.3) continue;  // edge-on
@@ -85,27 +85,34 @@ TEST(Pose, ExactPointsThroughDistortionGiveTheTruePose) {
 }
 
 // Far and nearly frontal, with pixel noise, both planar solutions explain the image; close and
-// tilted, only one does.
+// tilted, only one does. Over many noise draws, because for the far marker the two starts meet in
+// one minimum in about one draw in five (then the flipped start's RMS stands in for the second).
 TEST(Pose, AmbiguityIsHighForSmallFrontalMarkersAndLowForTiltedNearOnes) {
   const camera::CameraModel camera = camera::ThesisCamera();
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0.0, 0.3);
   auto noisy = [&](PlanarCorrespondences points) {
-    for (auto& p : points.pixels) p += Eigen::Vector2d(noise(rng), noise(rng));
+    // Braces: x is drawn before y on every compiler (a call's argument order is unspecified).
+    for (auto& p : points.pixels) p += Eigen::Vector2d{noise(rng), noise(rng)};
     return points;
   };
-  const auto far = EstimateMarkerPose(
-      noisy(Project(3, 0.1, MakePose({0.08, 0.05, 0.3}, {0.1, 0.0, 2.5}), camera)), camera,
-      DefaultPoseOptions());
-  const auto near =
-      EstimateMarkerPose(noisy(Project(3, 0.1, MakePose({0.7, 0.3, 0.3}, {0.0, 0.0, 0.4}), camera)),
-                         camera, DefaultPoseOptions());
-  ASSERT_TRUE(far && near);
-  EXPECT_GT(far->ambiguity, 0.5);
-  EXPECT_TRUE(far->alternative.has_value());
-  EXPECT_LT(near->ambiguity, 0.2);
-  EXPECT_FALSE(near->alternative.has_value());
-  EXPECT_GE(far->alternative_rms_px, far->rms_px);
+  constexpr int kDraws = 40;
+  int far_with_alternative = 0;
+  for (int draw = 0; draw < kDraws; ++draw) {
+    const auto far = EstimateMarkerPose(
+        noisy(Project(3, 0.1, MakePose({0.08, 0.05, 0.3}, {0.1, 0.0, 2.5}), camera)), camera,
+        DefaultPoseOptions());
+    const auto near = EstimateMarkerPose(
+        noisy(Project(3, 0.1, MakePose({0.7, 0.3, 0.3}, {0.0, 0.0, 0.4}), camera)), camera,
+        DefaultPoseOptions());
+    ASSERT_TRUE(far && near);
+    EXPECT_GT(far->ambiguity, 0.5) << "draw " << draw;
+    EXPECT_GE(far->alternative_rms_px, far->rms_px) << "draw " << draw;
+    if (far->alternative) ++far_with_alternative;
+    EXPECT_LT(near->ambiguity, 0.2) << "draw " << draw;
+    EXPECT_FALSE(near->alternative.has_value()) << "draw " << draw;
+  }
+  EXPECT_GE(far_with_alternative, kDraws * 3 / 4);
 }
 
 TEST(Pose, FlippedPoseMirrorsTheNormalAboutTheLineOfSight) {

@@ -178,7 +178,11 @@ TEST(PiDrive, SigintStopsTheMotorsAndRefusesFurtherMotion) {
 }
 
 TEST(PiDriveDeathTest, ExitWithRunningMotorsStopsThem) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");  // the robot has threads
+  // "fast" forks and runs the statement in the child, which is single-threaded until the
+  // statement builds the robot (and its threads). "threadsafe" would re-execute the test binary,
+  // which qemu-user cannot do (no binfmt handler here: execv fails with ENOEXEC), so the
+  // emulated run could not check this.
+  GTEST_FLAG_SET(death_test_style, "fast");
   const std::string log = ::testing::TempDir() + "pi_exit_writes.txt";
   std::remove(log.c_str());
   EXPECT_EXIT(
