@@ -47,10 +47,14 @@ function(otslam_test name)
   target_compile_definitions(${name} PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   otslam_warnings(${name})
   if(CMAKE_CROSSCOMPILING)
-    # Under qemu-user every process takes about half a second to start (OpenCV and libcamera
-    # load some 150 libraries): one ctest entry per executable, not one per case.
+    # Under qemu-user every process takes about a second of CPU to start (OpenCV and libcamera
+    # load some 150 libraries): one ctest entry per executable, not one per case. The timeout,
+    # a budget per case natively, then covers a whole executable running 15 to 40 times slower
+    # (core_calibration_test: 53 s of CPU emulated, 2.4 s natively in debug) on a machine that
+    # may be shared: four times the native budget.
+    math(EXPR emulated_timeout "4 * ${ARG_TIMEOUT}")
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${emulated_timeout} LABELS "${ARG_LABELS}")
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")

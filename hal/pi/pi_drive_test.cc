@@ -178,9 +178,10 @@ TEST(PiDrive, SigintStopsTheMotorsAndRefusesFurtherMotion) {
 }
 
 TEST(PiDriveDeathTest, ExitWithRunningMotorsStopsThem) {
-  // "fast" forks and runs the statement in the child, which is single-threaded until the
-  // statement builds the robot (and its threads). "threadsafe" would re-execute the test binary,
-  // which qemu-user cannot do (no binfmt handler here: execv fails with ENOEXEC), so the
+  // "fast" forks and runs the statement in the child, which builds the robot (and its threads)
+  // there. The only other threads at the fork are liblttng-ust's two idle listeners (loaded with
+  // libcamera); glibc's fork keeps malloc consistent. "threadsafe" would re-execute the test
+  // binary, which qemu-user cannot do (no binfmt handler: execv fails with ENOEXEC), so the
   // emulated run could not check this.
   GTEST_FLAG_SET(death_test_style, "fast");
   const std::string log = ::testing::TempDir() + "pi_exit_writes.txt";

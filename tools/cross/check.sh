@@ -2,6 +2,8 @@
 # Cross-builds otslam for the Raspberry Pi (no simulator), runs the core's, the HAL's and the Pi
 # backend's tests under qemu-user with ctest, and writes the Debian package
 # build/pi-ARCH/otslam_<version>_ARCH.deb. Each step prints its wall and CPU time.
+# Every test executable of the Pi build runs emulated, none excluded (README, "Raspberry Pi
+# builds"); a cross build gives each one four times the native timeout (cmake/otslam.cmake).
 # Usage: tools/cross/check.sh arm64|armhf
 set -euo pipefail
 cd "$(dirname "$0")/../.."
