@@ -22,6 +22,9 @@ add_executable(otslam
   # Robot servers.
   otslam/cmd_robotd.cc
 
+  # Navigation.
+  otslam/navigate_run.cc
+
 )
 target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)

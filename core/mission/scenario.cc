@@ -14,8 +14,14 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   root.Required("sim");  // the sim backend reads it; a scenario without one cannot run
 
   const io::YamlField mission = root.Required("mission");
-  mission.ExpectOnlyKeys({"type", "config", "explore", "camera"});
-  s.mission = mission.Required("type").Choice({"explore"});
+  mission.ExpectOnlyKeys({"type", "config", "explore", "camera", "navigate"});
+  s.mission = mission.Required("type").Choice({"explore", "navigate", "relocalise"});
+  if (s.mission != "explore") {
+    s.navigate =
+        navigate::LoadNavigateMission(mission.Required("navigate"), s.mission == "relocalise");
+  } else if (mission.Has("navigate")) {
+    mission.Required("navigate").Fail("only navigate and relocalise missions take this section");
+  }
   if (auto config = mission.Optional("config")) {
     s.explore = explore::LoadExploreOptions(io::YamlField::LoadFile(config->Path()));
   }
@@ -29,7 +35,8 @@ Scenario LoadScenario(const std::filesystem::path& file) {
 
   if (auto expect = root.Optional("expect")) {
     expect->ExpectOnlyKeys({"completed", "no_collision", "min_markers", "max_marker_error_m",
-                            "max_marker_rms_m", "max_extent_error"});
+                            "max_marker_rms_m", "max_extent_error", "goal_within_m",
+                            "min_relocalised"});
     Expectations& e = s.expect;
     e.completed = expect->BoolOr("completed", e.completed);
     e.no_collision = expect->BoolOr("no_collision", e.no_collision);
@@ -37,6 +44,8 @@ Scenario LoadScenario(const std::filesystem::path& file) {
     if (auto v = expect->Optional("max_marker_error_m")) e.max_marker_error_m = v->PositiveNumber();
     if (auto v = expect->Optional("max_marker_rms_m")) e.max_marker_rms_m = v->PositiveNumber();
     if (auto v = expect->Optional("max_extent_error")) e.max_extent_error = v->PositiveNumber();
+    if (auto v = expect->Optional("goal_within_m")) e.goal_within_m = v->PositiveNumber();
+    if (auto v = expect->Optional("min_relocalised")) e.min_relocalised = v->Integer(0, 1000);
   }
   return s;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/explore/explore_options.h"
+#include "core/navigate/navigate_mission.h"
 
 namespace otslam::mission {
 
@@ -20,14 +21,20 @@ struct Expectations {
   std::optional<double> max_marker_error_m;
   std::optional<double> max_marker_rms_m;
   std::optional<double> max_extent_error;
+  // Navigation (navigate missions): the robot's true final position within this of the goal.
+  std::optional<double> goal_within_m;
+  // Relocalisation (relocalise missions): at least this many poses found within 5 cm and 5
+  // degrees; a confident wrong answer always fails the run.
+  std::optional<int> min_relocalised;
 };
 
 struct Scenario {
   std::filesystem::path file;
   std::string name;
   std::string description;
-  std::string mission = "explore";  // the mission's kind
-  explore::ExploreOptions explore;  // from mission.config (a file) and mission.explore (inline)
+  std::string mission = "explore";     // the mission's kind: explore, navigate, relocalise
+  explore::ExploreOptions explore;     // from mission.config (a file) and mission.explore (inline)
+  navigate::NavigateMission navigate;  // mission.navigate, for navigate and relocalise
   std::optional<std::filesystem::path> camera;  // mission.camera: the detector's camera model
   Expectations expect;
 };

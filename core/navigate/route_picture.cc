@@ -22,7 +22,7 @@ void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
                        const std::filesystem::path& png) {
   const double scale = picture.pixels_per_metre;
   const double cell = grid.options().cell_m;
-  const int top = 40, bottom = 36;
+  const int top = 40, bottom = 40;
   const int width = static_cast<int>(std::ceil(grid.width() * cell * scale));
   const int plot_h = static_cast<int>(std::ceil(grid.height() * cell * scale));
   cairo_surface_t* surface =
@@ -134,11 +134,12 @@ void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
   cairo_show_text(cr, picture.title.c_str());
   cairo_set_font_size(cr, 12);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_move_to(cr, 10, top + plot_h + 24);
+  cairo_move_to(cr, 10, top + plot_h + 16);
   cairo_show_text(cr,
-                  "map frame, 1 grid cell = 2 cm | black: walls and boxes, grey: too close for the "
-                  "robot's centre | blue: planned path and waypoints (dashed: replanned) | orange: "
-                  "estimated stops | green: true path | red: goal, 10 cm circle");
+                  "map frame | black: walls, boxes | grey: too close for the robot's centre | "
+                  "blue: plan, waypoints (dashed: replanned)");
+  cairo_move_to(cr, 10, top + plot_h + 31);
+  cairo_show_text(cr, "orange: stops as estimated | green: true path | red: goal, 10 cm circle");
   cairo_destroy(cr);
   std::string bytes;
   cairo_surface_write_to_png_stream(surface, Append, &bytes);

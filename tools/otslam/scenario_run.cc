@@ -20,6 +20,7 @@
 #include "core/optimise/optimised_file.h"
 #include "core/util/log.h"
 #include "tools/otslam/commands.h"
+#include "tools/otslam/navigate_run.h"
 #include "tools/otslam/run_truth.h"
 
 namespace otslam::cli {
@@ -169,6 +170,7 @@ std::optional<Eigen::Isometry3d> WorldFromMap(const GroundTruth& truth,
 int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends) {
   const Clock::time_point wall_start = Clock::now();
   const mission::Scenario scenario = mission::LoadScenario(request.scenario);
+  if (scenario.mission != "explore") return RunNavigationScenario(request, scenario, backends);
   const fs::path out = request.out.empty() ? fs::path("out") / scenario.name : request.out;
   fs::create_directories(out);
   const camera::CameraModel camera =

@@ -1,0 +1,61 @@
+// The room changed since it was mapped (thesis section 5.1: detect changes and update the map).
+// At every stop, with the robot's pose known from the markers that still agree with the map, a
+// marker the map says the camera should see but which is not there is "missing", and a marker
+// seen where the map has nothing of its ID is "moved" (when the map has its ID elsewhere) or
+// "new". A detector miss or a false detection must not rewrite the map, so a change is reported
+// only once `confirmations` stops agree on it. Then the map is updated (a new version: the
+// marker moved, removed or added; the old versions are kept) and its layout rebuilt, so the
+// route can be replanned around a box that moved.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/navigate/relocalise.h"
+
+namespace otslam::navigate {
+
+struct ChangeOptions {
+  int confirmations = 2;         // stops that must agree before a change is made
+  double same_place_m = 0.12;    // sightings of one change closer than this agree
+  int wall_marker_id = 1;        // walls do not move: only obstacle markers are tracked
+  int min_matched_to_judge = 2;  // the stop's pose must rest on this many unchanged markers
+  bool IsValid(std::string* error) const;
+};
+
+struct MapChange {
+  enum class Kind { kMissing, kMoved, kNew };
+  Kind kind = Kind::kMissing;
+  int key = -1;  // the map marker (missing, moved); the new key for kNew
+  int id = 0;
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();  // where the map had it (missing, moved)
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();    // where it was seen (moved, new)
+  std::string Describe() const;
+};
+
+class ChangeDetector {
+ public:
+  // Precondition: options.IsValid().
+  explicit ChangeDetector(ChangeOptions options) : options_(options) {}
+
+  // One stop: the pose, the sightings (robot frame) and what the camera could see. Returns the
+  // changes confirmed at this stop (usually none); `markers` is updated for them.
+  std::vector<MapChange> Observe(const geometry::Pose2& pose, const std::vector<SeenMarker>& seen,
+                                 std::vector<MapMarkerPose>& markers, const Layout& layout,
+                                 const ViewModel& view, const RelocaliseOptions& relocalise);
+
+  const std::vector<MapChange>& changes() const { return changes_; }  // all, in order
+
+ private:
+  struct Pending {
+    MapChange change;
+    int votes = 0;
+  };
+  void Vote(const MapChange& change, std::vector<MapChange>& confirmed);
+
+  ChangeOptions options_;
+  std::vector<Pending> pending_;
+  std::vector<MapChange> changes_;
+};
+
+}  // namespace otslam::navigate
