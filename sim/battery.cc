@@ -18,7 +18,9 @@ bool ParseBatteryLevel(const std::string& text, const BatteryModel& model, doubl
     double value = 0.0;
     auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || ptr != text.data() + text.size() || !(value >= 0.0 && value <= 1.0)) {
-      if (error) *error = "expected full, nominal, low or a state of charge from 0 to 1";
+      if (error) {
+        *error = "expected full, nominal, low or a state of charge from 0 to 1, got '" + text + "'";
+      }
       return false;
     }
     *level = value;

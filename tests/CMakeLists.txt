@@ -36,3 +36,8 @@ if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   target_compile_definitions(scenario_run_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
   add_dependencies(scenario_run_test otslam)
 endif()
+
+# Broken input files through the real program: exit code 2 and one clear message each.
+otslam_test(cli_bad_input_test SOURCES cli_bad_input_test.cc LINK otslam_core opencv_imgcodecs)
+target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_command}")
+add_dependencies(cli_bad_input_test otslam)

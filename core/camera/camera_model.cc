@@ -1,6 +1,7 @@
 #include "core/camera/camera_model.h"
 
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -91,6 +92,26 @@ CameraModel ThesisCamera() {
   return model;
 }
 
+namespace {
+
+// What OpenCV said about a file it could not read, as one line: a parse error carries
+// "FILE(LINE): what" where the exception's function name belongs (persistence.cpp), anything
+// else its description.
+io::InputError FileStorageError(const std::filesystem::path& file, const std::string& field,
+                                const std::string& expected, const cv::Exception& e) {
+  const std::string prefix = file.string() + "(";
+  const size_t end = e.func.find("): ", prefix.size());
+  if (e.code == cv::Error::StsParseError && e.func.rfind(prefix, 0) == 0 &&
+      end != std::string::npos) {
+    int line = 0;
+    std::from_chars(e.func.data() + prefix.size(), e.func.data() + end, line);
+    return io::InputError(file, line, field, expected + ": " + e.func.substr(end + 3));
+  }
+  return io::InputError(file, 0, field, expected + " (OpenCV: " + e.err + ")");
+}
+
+}  // namespace
+
 CameraModel LoadCameraModel(const std::filesystem::path& file) {
   cv::FileStorage fs;
   try {
@@ -98,7 +119,7 @@ CameraModel LoadCameraModel(const std::filesystem::path& file) {
       throw io::InputError(file, 0, "", "cannot open the file");
     }
   } catch (const cv::Exception& e) {
-    throw io::InputError(file, 0, "", "not an OpenCV FileStorage file: " + e.msg);
+    throw FileStorageError(file, "", "not an OpenCV FileStorage file", e);
   }
   auto read_int = [&](const char* key) {
     cv::FileNode node = fs[key];
@@ -109,16 +130,17 @@ CameraModel LoadCameraModel(const std::filesystem::path& file) {
   model.width = read_int("image_width");
   model.height = read_int("image_height");
   cv::Mat k, d;
-  try {
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
-  } catch (const cv::Exception& e) {
-    throw io::InputError(file, 0, "camera_matrix", "expected an OpenCV matrix: " + e.msg);
+  for (auto [key, matrix] : {std::pair{"camera_matrix", &k}, {"distortion_coefficients", &d}}) {
+    try {
+      fs[key] >> *matrix;
+    } catch (const cv::Exception& e) {
+      throw FileStorageError(file, key, "expected an OpenCV matrix", e);
+    }
   }
-  if (k.rows != 3 || k.cols != 3) {
+  if (k.rows != 3 || k.cols != 3 || k.channels() != 1) {
     throw io::InputError(file, 0, "camera_matrix", "expected a 3x3 matrix");
   }
-  if (d.total() != 4 && d.total() != 5) {
+  if ((d.total() != 4 && d.total() != 5) || d.channels() != 1) {
     throw io::InputError(file, 0, "distortion_coefficients",
                          "expected 4 or 5 coefficients (k1 k2 p1 p2 [k3])");
   }

@@ -58,17 +58,45 @@ TEST(CameraModel, SaveLoadRoundTrip) {
   std::filesystem::remove(file);
 }
 
-TEST(CameraModel, BadFilesNameTheKey) {
+// The message LoadCameraModel gives for a file of `text`.
+std::string LoadError(const std::string& text) {
   const auto file = std::filesystem::temp_directory_path() / "otslam_camera_bad.yaml";
-  std::ofstream(file) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\n";
+  std::ofstream(file) << text;
+  std::string message = "no error";
   try {
     LoadCameraModel(file);
-    FAIL() << "expected an InputError";
   } catch (const io::InputError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
+    message = e.what();
   }
   std::filesystem::remove(file);
+  return message;
+}
+
+TEST(CameraModel, BadFilesNameTheKey) {
+  EXPECT_THAT(LoadError("%YAML:1.0\nimage_width: 640\nimage_height: 480\n"),
+              ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
   EXPECT_THROW(LoadCameraModel("/nonexistent/camera.yaml"), io::InputError);
+}
+
+// A matrix of three-channel elements ("dt: 3d") passed the 3x3 check and was read as if its
+// elements were numbers.
+TEST(CameraModel, MultiChannelMatricesAreRejected) {
+  std::string data = "300";  // 3x3 elements of 3 numbers each
+  for (int i = 1; i < 27; ++i) data += ", 300";
+  EXPECT_THAT(LoadError("%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+                        "camera_matrix: !!opencv-matrix {rows: 3, cols: 3, dt: \"3d\", data: [" +
+                        data +
+                        "]}\ndistortion_coefficients: !!opencv-matrix {rows: 1, cols: 5, dt: d, "
+                        "data: [0, 0, 0, 0, 0]}\n"),
+              ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
+}
+
+// OpenCV's parse errors are one line with the line number, not its four-line report.
+TEST(CameraModel, ParseErrorsNameTheLine) {
+  EXPECT_THAT(LoadError("%YAML:1.0\nimage_width: 640\ncamera_matrix: [1, 2\n"),
+              ::testing::EndsWith(
+                  "otslam_camera_bad.yaml:3: not an OpenCV FileStorage file: Missing , between "
+                  "the elements"));
 }
 
 TEST(CameraModel, IsValidExplains) {

@@ -71,17 +71,28 @@ std::optional<YamlField> YamlField::Optional(const std::string& key) const {
   return Required(key);
 }
 
+std::string YamlField::KeyName(const YAML::Node& key) const {
+  // YAML allows an empty key (": 1") and a list or a map as a key ("? [a, b]: 1"); none of our
+  // files has one.
+  if (!key.IsScalar()) {
+    throw InputError(file_, key.Mark().is_null() ? line() : key.Mark().line + 1, path_,
+                     key.IsNull() ? "a value without a key (expected 'name: value')"
+                                  : "expected a plain name as a key, got a list or a map");
+  }
+  return key.Scalar();
+}
+
 std::vector<std::string> YamlField::Keys() const {
   std::vector<std::string> keys;
   if (!node_.IsMap()) return keys;
-  for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) keys.push_back(KeyName(kv.first));
   return keys;
 }
 
 void YamlField::ExpectOnlyKeys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) Fail("expected a map");
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyName(kv.first);
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (!known) {

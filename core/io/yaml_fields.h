@@ -69,6 +69,7 @@ class YamlField {
  private:
   YamlField(YAML::Node node, std::filesystem::path file, std::string path, int parent_line);
   YamlField Child(const YAML::Node& node, std::string path) const;
+  std::string KeyName(const YAML::Node& key) const;  // InputError for a non-scalar key
   std::string Scalar(const char* expected) const;
 
   YAML::Node node_;

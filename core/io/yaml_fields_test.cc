@@ -64,6 +64,19 @@ TEST(YamlField, RejectsNaNAndUnknownKeys) {
             "c.yaml:2: field 'sise': unknown key (expected one of: a, b, c, size)");
 }
 
+// A list or a map as a key threw yaml-cpp's own exception past every loader, and the program
+// died instead of exiting 2.
+TEST(YamlField, KeysThatAreNotNamesAreInputErrors) {
+  auto root = YamlField::LoadString("a: 1\n? [x, y]\n: 2\n", "k.yaml");
+  EXPECT_EQ(ErrorOf([&] { root.ExpectOnlyKeys({"a"}); }),
+            "k.yaml:2: expected a plain name as a key, got a list or a map");
+  EXPECT_EQ(ErrorOf([&] { root.Keys(); }),
+            "k.yaml:2: expected a plain name as a key, got a list or a map");
+  auto inner = YamlField::LoadString("walls:\n  : 3\n", "e.yaml").Required("walls");
+  EXPECT_THAT(ErrorOf([&] { inner.ExpectOnlyKeys({"outline"}); }),
+              HasSubstr("e.yaml:2: field 'walls': a value without a key"));
+}
+
 TEST(YamlField, SyntaxErrorsAndMissingFiles) {
   EXPECT_THAT(ErrorOf([] { YamlField::LoadString("a: [1, 2\n", "bad.yaml"); }),
               HasSubstr("bad.yaml:2: not valid YAML"));

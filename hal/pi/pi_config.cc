@@ -115,10 +115,13 @@ io::YamlField Nearest(const io::YamlField& root, const std::string& path) {
   return field;
 }
 
+// Up to an hour: every timing here is far shorter, and a bound keeps the conversion to whole
+// nanoseconds in range (1e300 us would overflow it).
 hal::Duration DurationOr(const io::YamlField& map, const std::string& key, double scale,
                          hal::Duration fallback) {
+  constexpr double kMaxSeconds = 3600.0;
   if (!map.Has(key)) return fallback;
-  return RoundedSeconds(map.Required(key).NonNegativeNumber() * scale);
+  return RoundedSeconds(map.Required(key).Number(0.0, kMaxSeconds / scale) * scale);
 }
 
 int LineOr(const io::YamlField& map, const std::string& key, int fallback) {

@@ -68,6 +68,18 @@ TEST(PiConfig, OutOfRangeValueNamesTheField) {
   EXPECT_EQ(e.line(), 2);
 }
 
+// A huge duration overflowed the conversion to whole nanoseconds (undefined behaviour, which
+// UBSan reports) instead of being rejected.
+TEST(PiConfig, HugeDurationsAreRejectedNotOverflowed) {
+  const io::InputError e = ErrorOf("drive:\n  shift_edge_us: 1e300\n");
+  EXPECT_EQ(e.field(), "drive.shift_edge_us");
+  EXPECT_NE(std::string(e.what()).find("expected a number from 0 to 3.6e+09"), std::string::npos)
+      << e.what();
+  EXPECT_EQ(ErrorOf("camera: {exposure_us: -1}\n").field(), "camera.exposure_us");
+  EXPECT_EQ(ParsePiConfig("drive: {watchdog_grace_ms: 3600000}\n", "ok.yaml").drive.watchdog_grace,
+            std::chrono::hours(1));
+}
+
 TEST(PiConfig, LineUsedTwiceNamesBothUsers) {
   const io::InputError e = ErrorOf("pan: {line: 4}\nultrasonic:\n  trigger: 26\n  echo: 4\n");
   EXPECT_EQ(e.field(), "ultrasonic.echo");

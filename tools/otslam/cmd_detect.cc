@@ -1,6 +1,7 @@
 // `otslam detect`: the markers in photos, as a table for people or JSON lines for programs, and
 // optionally the photo with each marker's outline, labels and axes drawn on it.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -140,6 +141,17 @@ int RunDetect(const DetectArgs& args) {
     if (grey.empty()) {
       throw io::InputError(file, 0, "",
                            "cannot read the image (missing, or not a format OpenCV reads)");
+    }
+    // The detector scales a calibration to photos of the same shape; another shape means the
+    // file is for another camera (or another sensor mode), which is the calibration's fault.
+    const double photo_shape = static_cast<double>(grey.cols) * camera.height;
+    const double camera_shape = static_cast<double>(grey.rows) * camera.width;
+    if (args.calib && std::abs(photo_shape - camera_shape) > 0.01 * camera_shape) {
+      throw io::InputError(*args.calib, 0, "image_width",
+                           "the calibration is for " + std::to_string(camera.width) + "x" +
+                               std::to_string(camera.height) + " photos, but " + file + " is " +
+                               std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                               ": expected photos of its size or of its aspect ratio");
     }
     markers::DetectorStageTimes times;
     std::vector<markers::MarkerDetection> found;
