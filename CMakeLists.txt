@@ -18,6 +18,7 @@ option(OTSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(OTSLAM_BUILD_SIM "Build the simulator backend (Box2D, OSMesa)" ON)
 option(OTSLAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OTSLAM_BUILD_BENCH "Build the benchmark programs (never run by ctest)" ON)
+option(OTSLAM_FUZZ "Build the libFuzzer targets (clang; the fuzz preset, tools/fuzz.sh)" OFF)
 
 include(cmake/otslam.cmake)
 
@@ -51,5 +52,8 @@ if(OTSLAM_BUILD_BENCH)
 endif()
 if(OTSLAM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(OTSLAM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 include(cmake/packaging.cmake)

@@ -9,6 +9,17 @@ if(OTSLAM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing (clang only): every library gets libFuzzer's coverage instrumentation and the
+# sanitizers; only the fuzz targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+if(OTSLAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OTSLAM_FUZZ needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
 function(otslam_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)

@@ -41,3 +41,6 @@ endif()
 otslam_test(cli_bad_input_test SOURCES cli_bad_input_test.cc LINK otslam_core opencv_imgcodecs)
 target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_command}")
 add_dependencies(cli_bad_input_test otslam)
+
+# The inputs the fuzzers found crashing a parser (tests/fuzz, tools/fuzz.sh), fed to it again.
+otslam_test(fuzz_findings_test SOURCES fuzz_findings_test.cc LINK otslam_core)

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -35,6 +36,12 @@ std::string Edited(const std::string& repo_file, const std::string& from, const 
   EXPECT_NE(at, std::string::npos) << repo_file << " has no '" << from << "'";
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
+}
+
+// The 1-based line of a repository file where `text` first appears.
+int LineOf(const std::string& repo_file, const std::string& text) {
+  const std::string all = Read(fs::path(OTSLAM_SOURCE_DIR) / repo_file);
+  return 1 + static_cast<int>(std::count(all.begin(), all.begin() + all.find(text), '\n'));
 }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
@@ -112,6 +119,8 @@ const std::string kMap = R"({"format": "otslam-map", "format_version": 1,
 
 std::vector<BrokenCase> Cases() {
   const std::string robot = "robots/k0073.yaml";
+  // Errors in the chassis section point at its first line.
+  const std::string chassis_line = "robot.yaml:" + std::to_string(LineOf(robot, "  length_m:"));
   return {
       // Worlds.
       {"world-missing-walls",
@@ -189,7 +198,7 @@ std::vector<BrokenCase> Cases() {
       {"robot-missing-key",
        {{"robot.yaml", Edited(robot, "  mass_kg: 1.1\n", "")}},
        kRenderRobot,
-       "robot.yaml:3",
+       chassis_line,
        {"field 'chassis.mass_kg'", "missing (it is required)"}},
       {"robot-rays-wrong-type",
        {{"robot.yaml", Edited(robot, "rays: 7", "rays: many")}},
@@ -199,7 +208,7 @@ std::vector<BrokenCase> Cases() {
       {"robot-negative-length",
        {{"robot.yaml", Edited(robot, "length_m: 0.23", "length_m: -0.23")}},
        kRenderRobot,
-       "robot.yaml:3",
+       chassis_line,
        {"field 'chassis.length_m'", "expected a positive number, got -0.23"}},
 
       // Scenarios and their sim section.
@@ -258,6 +267,13 @@ std::vector<BrokenCase> Cases() {
        kDetect,
        "camera.yaml",
        {"field 'image_width'", "800x480", "photo.png is 640x480"}},
+      {"scenario-calibration-of-another-image-size",  // ended the run with SIGABRT
+       {{"scenario.yaml", Scenario(kSim, "  camera: camera.yaml\n")},
+        {"camera.yaml", Replace(kCamera, "image_width: 640", "image_width: 800")}},
+       kRun,
+       "camera.yaml",
+       {"field 'image_width'", "expected a calibration of the robot's camera",
+        "image 640x480 has another aspect ratio than the camera model's 800x480"}},
       {"calibration-missing-camera-matrix",
        {{"camera.yaml", kCamera.substr(0, kCamera.find("camera_matrix")) +
                             kCamera.substr(kCamera.find("distortion_coefficients"))}},

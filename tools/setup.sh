@@ -18,6 +18,9 @@ packages=(
   # tests and benchmarks (with the peers we measure against)
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev libopencv-contrib-dev
   poppler-utils librsvg2-bin
+  # fuzzing (the fuzz preset, tools/fuzz.sh): clang, libFuzzer and the sanitizer runtimes,
+  # llvm-symbolizer for the stack traces
+  clang libclang-rt-14-dev llvm
   # Debian packages (cpack DEB: dpkg-shlibdeps finds the runtime dependencies)
   dpkg-dev file
 )

@@ -95,19 +95,25 @@ CameraModel ThesisCamera() {
 namespace {
 
 // What OpenCV said about a file it could not read, as one line: a parse error carries
-// "FILE(LINE): what" where the exception's function name belongs (persistence.cpp), anything
-// else its description.
+// "FILE(LINE): what" where the exception's function name belongs (persistence.cpp), another
+// cv::Exception its description. OpenCV's parser also lets standard exceptions through
+// (std::length_error for some broken files).
 io::InputError FileStorageError(const std::filesystem::path& file, const std::string& field,
-                                const std::string& expected, const cv::Exception& e) {
+                                const std::string& expected, const std::exception& error) {
+  const auto* e = dynamic_cast<const cv::Exception*>(&error);
+  if (!e) {
+    return io::InputError(file, 0, field,
+                          expected + " (OpenCV's reader failed: " + error.what() + ")");
+  }
   const std::string prefix = file.string() + "(";
-  const size_t end = e.func.find("): ", prefix.size());
-  if (e.code == cv::Error::StsParseError && e.func.rfind(prefix, 0) == 0 &&
+  const size_t end = e->func.find("): ", prefix.size());
+  if (e->code == cv::Error::StsParseError && e->func.rfind(prefix, 0) == 0 &&
       end != std::string::npos) {
     int line = 0;
-    std::from_chars(e.func.data() + prefix.size(), e.func.data() + end, line);
-    return io::InputError(file, line, field, expected + ": " + e.func.substr(end + 3));
+    std::from_chars(e->func.data() + prefix.size(), e->func.data() + end, line);
+    return io::InputError(file, line, field, expected + ": " + e->func.substr(end + 3));
   }
-  return io::InputError(file, 0, field, expected + " (OpenCV: " + e.err + ")");
+  return io::InputError(file, 0, field, expected + " (OpenCV: " + e->err + ")");
 }
 
 }  // namespace
@@ -118,11 +124,19 @@ CameraModel LoadCameraModel(const std::filesystem::path& file) {
     if (!fs.open(file.string(), cv::FileStorage::READ)) {
       throw io::InputError(file, 0, "", "cannot open the file");
     }
-  } catch (const cv::Exception& e) {
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
     throw FileStorageError(file, "", "not an OpenCV FileStorage file", e);
   }
+  const cv::FileNode root = fs.root();
+  if (!root.isMap()) {
+    throw io::InputError(file, 0, "",
+                         "expected a map with image_width, image_height, camera_matrix and "
+                         "distortion_coefficients");
+  }
   auto read_int = [&](const char* key) {
-    cv::FileNode node = fs[key];
+    const cv::FileNode node = root[key];
     if (node.empty() || !node.isInt()) throw io::InputError(file, 0, key, "expected an integer");
     return static_cast<int>(node);
   };
@@ -132,8 +146,8 @@ CameraModel LoadCameraModel(const std::filesystem::path& file) {
   cv::Mat k, d;
   for (auto [key, matrix] : {std::pair{"camera_matrix", &k}, {"distortion_coefficients", &d}}) {
     try {
-      fs[key] >> *matrix;
-    } catch (const cv::Exception& e) {
+      root[key] >> *matrix;
+    } catch (const std::exception& e) {
       throw FileStorageError(file, key, "expected an OpenCV matrix", e);
     }
   }

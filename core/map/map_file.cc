@@ -300,6 +300,8 @@ MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& orig
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
     throw io::InputError(origin, line, "",
                          std::string("not valid JSON (a truncated file?): ") + e.what());
+  } catch (const json::exception& e) {  // a number too large for a double ("1e400")
+    throw io::InputError(origin, 0, "", std::string("not a valid map: ") + e.what());
   }
   return MapFileReader::Read(document, origin);
 }

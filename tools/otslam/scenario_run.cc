@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "core/camera/camera_model.h"
 #include "core/explore/explorer.h"
 #include "core/io/atomic_file.h"
+#include "core/io/input_error.h"
 #include "core/localise/localise.h"
 #include "core/map/map.h"
 #include "core/map/map_file.h"
@@ -199,7 +201,16 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const markers::DetectorOptions detector_options = markers::DefaultDetectorOptions();
   explore::Explorer explorer(
       robot,
-      [&](const cv::Mat& image) { return markers::DetectMarkers(image, camera, detector_options); },
+      [&](const cv::Mat& image) {
+        try {
+          return markers::DetectMarkers(image, camera, detector_options);
+        } catch (const std::invalid_argument& e) {  // photos of another shape than the camera's
+          throw io::InputError(
+              scenario.camera.value_or(scenario.file), 0,
+              scenario.camera ? "image_width" : "mission.camera",
+              std::string("expected a calibration of the robot's camera: ") + e.what());
+        }
+      },
       [&](const explore::PhotoRecord& p) {
         photos.push_back(p);
         std::vector<map::Association> associations;

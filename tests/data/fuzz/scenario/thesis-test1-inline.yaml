@@ -1,0 +1,78 @@
+# The thesis's first test (section 4.2, Table 4.1 "test 1"): the 2.0 x 1.2 m arena with two
+# boxes, the robot starting 0.3 m off the south wall near its west end, facing east. It explores
+# counter-clockwise, turning left at each wall, until it sees its origin marker again.
+name: thesis-test1
+description: thesis arena, start south-west facing east, one loop
+sim:
+  world: ../worlds/thesis-arena.yaml
+  robot: ../robots/k0073.yaml
+  start: {x: 0.35, y: 0.30, yaw_deg: 0}
+  battery: nominal
+  seed: 1
+mission:
+  type: explore
+  camera: camera.yaml
+  explore:
+    # The exploration's thresholds and motion times: the thesis's values (thesis-digest sections
+    # 4, 6 and 9; thesis sections 3.6, 3.7, 4.1), in SI units with the unit in each key's name.
+    # Any key left out keeps this value (core/explore/explore_options.h).
+
+    # Where the camera sits on the robot: must match the robot model (robots/k0073.yaml, camera).
+    camera_mount: {forward_m: 0.09, height_m: 0.14}
+
+    # Reference marker (section 3.7.1): the squarest wall marker (ID 1), ties by distance.
+    reference: {wall_marker_id: 1, tie_deg: 2}
+
+    # Orientation adjust (section 3.7.4): bang-bang, no action within 6 degrees, else a 0.1 s turn.
+    orientation_adjust: {deadband_deg: 6, turn_s: 0.1}
+
+    # Lateral adjust (section 3.7.5): keep 10 cm from markers beside the path (turn away, advance,
+    # turn back). The robot is 0.15 m wide (robots/k0073.yaml).
+    lateral_adjust: {clearance_m: 0.10, robot_half_width_m: 0.08, turn_s: 0.3, advance_s: 0.3}
+
+    # Evasion (section 3.7.3): closer than 35 cm to the reference, turn left 90 degrees as two arc
+    # turns of 0.5 s (Table 3.4: 46.19 deg each). G: the camera moves 7.071 cm forward and 17.071 cm
+    # left while turning 90 degrees. Before turning, the camera pans 90 degrees left to photograph
+    # what the robot will face (section 3.7.6), so the next photo can be chained to it.
+    evasion:
+      distance_m: 0.35
+      arc_s: 0.5
+      arcs: 2
+      forward_m: 0.07071
+      left_m: 0.17071
+      turn_deg: 90
+      look_pan_deg: 90
+
+    # Camera pan to verify (section 3.7.6): a marker seen for the first time is photographed again
+    # with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
+    verify: {max_per_stop: 2}
+
+    # Ultrasonic check (state C_c; section 9): evade below 30 cm.
+    ultrasonic: {threshold_m: 0.30, before_every_advance: true}
+
+    # Advance (section 4.2.1): the longest step of Table 3.5 that stops short of the evasion
+    # distance, at most 0.5 s; 0.3 s when no wall marker is in view.
+    advance:
+      max_s: 0.5
+      blind_s: 0.3
+      table_m: [[0.1, 0.0325], [0.2, 0.0775], [0.3, 0.131], [0.4, 0.188], [0.5, 0.234],
+                [0.6, 0.291], [0.7, 0.3495], [0.8, 0.400], [0.9, 0.4495], [1.0, 0.499]]
+
+    # Turn in place (Table 3.3), to predict the orientation and lateral adjusts.
+    turn:
+      table_deg: [[0.1, 8.41], [0.2, 20.72], [0.3, 37.06], [0.4, 51.11], [0.5, 70.00],
+                  [0.6, 90.19], [0.7, 105.96], [0.8, 110.65], [0.9, 129.88], [1.0, 148.88]]
+
+    # Matching a detection to the last localised photo's markers (chaining, eq. 3.5-3.6) and to
+    # the origin (eq. 3.4), by the predicted global position. Ours: the thesis does not say.
+    localise: {match_gate_m: 0.15, origin_gate_m: 0.25}
+
+    # The end: the origin seen again after 4 evasions closes the loop around the arena; budgets.
+    end: {loop_evasions: 4, max_photos: 150, max_seconds: 600}
+expect:
+  completed: true
+  no_collision: true
+  min_markers: 10
+  max_marker_rms_m: 0.02
+  max_marker_error_m: 0.05
+  max_extent_error: 0.02

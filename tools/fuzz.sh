@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (the fuzz preset: clang, ASan, UBSan) and runs each for a bounded
+# time on its seed corpus in tests/data/fuzz/<target>/. New inputs the fuzzer finds go to
+# build/fuzz/corpus/<target>/ (kept between runs, never into the repository); the dictionary
+# tests/data/fuzz/<target>.dict gives the fuzzer the format's keys and tricky tokens. A crash, a
+# leak, a timeout or a broken invariant is saved as build/fuzz/findings/<target>-* and fails the
+# run.
+# Usage: tools/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]   (default 60 s, every target)
+# Targets: world scenario robot_model sim_config pi_config camera_file map protocol detector
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+targets=("$@")
+if ((${#targets[@]} == 0)); then
+  targets=(world scenario robot_model sim_config pi_config camera_file map protocol detector)
+fi
+[[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz: SECONDS must be a whole number, got '$seconds'" >&2; exit 2; }
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan-third-party.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+mkdir -p build/fuzz/findings build/fuzz/logs
+start=$(date +%s)
+failed=()
+total_execs=0
+printf '%-12s %8s %12s %10s  %s\n' target seconds inputs "inputs/s" result
+for t in "${targets[@]}"; do
+  binary=build/fuzz/tests/fuzz/${t}_fuzz
+  seeds=tests/data/fuzz/$t
+  [[ -x "$binary" && -d "$seeds" ]] || { echo "fuzz: no target '$t'" >&2; exit 2; }
+  mkdir -p "build/fuzz/corpus/$t"
+  log=build/fuzz/logs/$t.log
+  dict=()
+  [[ -f "tests/data/fuzz/$t.dict" ]] && dict=(-dict="tests/data/fuzz/$t.dict")
+  # -timeout: one input taking longer than 10 s is a finding (a hang); -rss_limit_mb: so is
+  # using more than 2 GB.
+  if "$binary" "build/fuzz/corpus/$t" "$seeds" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 "${dict[@]}" \
+      -artifact_prefix="build/fuzz/findings/$t-" >"$log" 2>&1; then
+    result=ok
+  else
+    result="FINDING (see $log)"
+    failed+=("$t")
+  fi
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  total_execs=$((total_execs + ${execs:-0}))
+  printf '%-12s %8s %12s %10s  %s\n' "$t" "$seconds" "${execs:-?}" "${rate:-?}" "$result"
+done
+echo "fuzz: ${#targets[@]} targets, $total_execs inputs in $(($(date +%s) - start)) s"
+if ((${#failed[@]} > 0)); then
+  echo "fuzz: findings in: ${failed[*]} (inputs in build/fuzz/findings/)" >&2
+  exit 1
+fi
