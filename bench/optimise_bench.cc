@@ -59,9 +59,9 @@ void Run(const char* name, const SceneOptions& options, int repeat, const char* 
     std::printf(
         "| %s | %s | %d | %d | %d | %.2f ms | %d | %.2f -> %.3f (map %.3f) | %.1f / %.1f cm | "
         "%s | %s |\n",
-        name, method == 1 ? "joint, no covariance" : s.method.c_str(), s.markers, s.images, s.observations,
-        seconds[seconds.size() / 2] * 1e3, s.iterations, s.rms_initial_px, s.rms_final_px,
-        s.rms_final_map_px, e.rms * 100, e.max * 100, method < 2 ? reference : "-",
+        name, method == 1 ? "joint, no covariance" : s.method.c_str(), s.markers, s.images,
+        s.observations, seconds[seconds.size() / 2] * 1e3, s.iterations, s.rms_initial_px,
+        s.rms_final_px, s.rms_final_map_px, e.rms * 100, e.max * 100, method < 2 ? reference : "-",
         s.termination.c_str());
   }
 }

@@ -1,13 +1,13 @@
 // Simulator speed, the figures the README quotes (never run by ctest):
 //   1. physics steps per second: the Box2D skid-steer alone, driving timed primitives;
 //   2. a scripted 2-minute drive in the thesis arena with a photo at every stop, as simulated
-//      seconds per CPU second of this process, beside ArduPilot SITL's "about 100x real time" (the issue's
-//      target: >= 100x).
+//      seconds per CPU second of this process, beside ArduPilot SITL's "about 100x real time" (the
+//      issue's target: >= 100x).
 // Usage: sim_bench [--no-photos]
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 
 #include "sim/sim_robot.h"
 #include "sim/skid_steer.h"
@@ -105,10 +105,11 @@ int main(int argc, char** argv) {
   }
   const double physics_wall_s = SecondsSince(start);
   const double physics_s = CpuSeconds() - cpu_start;
-  std::printf("physics: %d steps of %.1f ms in %.3f CPU s (%.3f wall s): %.0f steps/s, %.0fx "
-              "real time\n",
-              kSteps, model.physics_step_s * 1e3, physics_s, physics_wall_s, kSteps / physics_s,
-              kSteps * model.physics_step_s / physics_s);
+  std::printf(
+      "physics: %d steps of %.1f ms in %.3f CPU s (%.3f wall s): %.0f steps/s, %.0fx "
+      "real time\n",
+      kSteps, model.physics_step_s * 1e3, physics_s, physics_wall_s, kSteps / physics_s,
+      kSteps * model.physics_step_s / physics_s);
 
   // 2. The scripted drive.
   const DriveFigures f = ScriptedDrive(world, model, photos);
@@ -116,7 +117,6 @@ int main(int argc, char** argv) {
   std::printf(
       "scripted drive: %.1f simulated s, %d primitives, %d photos, %zu collisions, in %.2f CPU s "
       "(%.2f wall s): %.0fx real time (ArduPilot SITL: about 100x; ratio %.1f)\n",
-      f.simulated_s, f.primitives, f.photos, f.collisions, f.cpu_s, f.wall_s, speed,
-      speed / 100.0);
+      f.simulated_s, f.primitives, f.photos, f.collisions, f.cpu_s, f.wall_s, speed, speed / 100.0);
   return 0;
 }

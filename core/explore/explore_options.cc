@@ -12,17 +12,6 @@ bool Check(bool ok, const char* what, std::string* error) {
   return ok;
 }
 
-MotionTable ReadTable(const io::YamlField& field, double unit) {
-  MotionTable table;
-  for (const io::YamlField& row : field.Elements()) {
-    const std::vector<double> pair = row.Numbers(2);
-    table.rows.push_back({pair[0], pair[1] * unit});
-  }
-  std::string why;
-  if (!table.IsValid(&why)) field.Fail(why);
-  return table;
-}
-
 double DegreesOr(const io::YamlField& f, const std::string& key, double fallback_rad) {
   return f.NumberOr(key, fallback_rad / kDeg) * kDeg;
 }
@@ -110,11 +99,11 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     f->ExpectOnlyKeys({"max_s", "blind_s", "table_m"});
     o.advance_max_s = f->PositiveNumberOr("max_s", o.advance_max_s);
     o.advance_blind_s = f->PositiveNumberOr("blind_s", o.advance_blind_s);
-    if (auto t = f->Optional("table_m")) o.advance_table = ReadTable(*t, 1.0);
+    if (auto t = f->Optional("table_m")) o.advance_table = ReadMotionTable(*t, 1.0);
   }
   if (auto f = config.Optional("turn")) {
     f->ExpectOnlyKeys({"table_deg"});
-    if (auto t = f->Optional("table_deg")) o.turn_table = ReadTable(*t, kDeg);
+    if (auto t = f->Optional("table_deg")) o.turn_table = ReadMotionTable(*t, kDeg);
   }
   if (auto f = config.Optional("localise")) {
     f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m"});

@@ -62,4 +62,15 @@ MotionTable ThesisTurnTable() {
   return table;
 }
 
+MotionTable ReadMotionTable(const io::YamlField& field, double unit) {
+  MotionTable table;
+  for (const io::YamlField& row : field.Elements()) {
+    const std::vector<double> pair = row.Numbers(2);
+    table.rows.push_back({pair[0], pair[1] * unit});
+  }
+  std::string why;
+  if (!table.IsValid(&why)) field.Fail(why);
+  return table;
+}
+
 }  // namespace otslam::explore

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/io/yaml_fields.h"
+
 namespace otslam::explore {
 
 struct MotionTable {
@@ -23,6 +25,10 @@ struct MotionTable {
   double LongestStepWithin(double amount) const;
   bool IsValid(std::string* error) const;
 };
+
+// A table from a config file: rows of [seconds, amount], the amount times `unit` (the file's
+// centimetres or degrees to SI). Fails on `field` when the table is not valid.
+MotionTable ReadMotionTable(const io::YamlField& field, double unit);
 
 // Table 3.5 ("Avance"): straight advance, metres.
 MotionTable ThesisAdvanceTable();

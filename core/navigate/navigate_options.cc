@@ -10,17 +10,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-explore::MotionTable ReadTable(const io::YamlField& field, double unit) {
-  explore::MotionTable table;
-  for (const io::YamlField& row : field.Elements()) {
-    const std::vector<double> pair = row.Numbers(2);
-    table.rows.push_back({pair[0], pair[1] * unit});
-  }
-  std::string why;
-  if (!table.IsValid(&why)) field.Fail(why);
-  return table;
-}
-
 double DegreesOr(const io::YamlField& f, const std::string& key, double fallback_rad) {
   return f.PositiveNumberOr(key, fallback_rad / kDeg) * kDeg;
 }
@@ -119,8 +108,9 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
   }
   if (auto f = config.Optional("tables")) {
     f->ExpectOnlyKeys({"advance_m", "turn_deg"});
-    if (auto t = f->Optional("advance_m")) fo.look.tables.advance = ReadTable(*t, 1.0);
-    if (auto t = f->Optional("turn_deg")) fo.look.tables.turn = ReadTable(*t, kDeg);
+    if (auto t = f->Optional("advance_m"))
+      fo.look.tables.advance = explore::ReadMotionTable(*t, 1.0);
+    if (auto t = f->Optional("turn_deg")) fo.look.tables.turn = explore::ReadMotionTable(*t, kDeg);
   }
   std::string error;
   if (!o.IsValid(&error)) config.Fail(error);
