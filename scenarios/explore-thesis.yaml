@@ -50,8 +50,9 @@ turn:
               [0.6, 90.19], [0.7, 105.96], [0.8, 110.65], [0.9, 129.88], [1.0, 148.88]]
 
 # Matching a detection to the last localised photo's markers (chaining, eq. 3.5-3.6) and to
-# the origin (eq. 3.4), by the predicted global position. Ours: the thesis does not say.
-localise: {match_gate_m: 0.15, origin_gate_m: 0.25}
+# the origin (eq. 3.4), by the predicted global position and, loosely, heading. Ours: the
+# thesis does not say.
+localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45}
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena; budgets.
 end: {loop_evasions: 4, max_photos: 150, max_seconds: 600}

@@ -39,6 +39,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
                error) &&
          Check(match_gate_m > 0.0 && origin_gate_m > 0.0, "localise gates must be positive",
                error) &&
+         Check(heading_gate_rad > 0.0 && heading_gate_rad <= M_PI,
+               "localise.heading_gate_deg must be in (0, 180]", error) &&
          Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0,
                "end needs loop_evasions >= 1, max_photos >= 1 and max_seconds > 0", error);
 }
@@ -106,9 +108,10 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto t = f->Optional("table_deg")) o.turn_table = ReadMotionTable(*t, kDeg);
   }
   if (auto f = config.Optional("localise")) {
-    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m"});
+    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
+    o.heading_gate_rad = f->PositiveNumberOr("heading_gate_deg", o.heading_gate_rad / kDeg) * kDeg;
   }
   if (auto f = config.Optional("end")) {
     f->ExpectOnlyKeys({"loop_evasions", "max_photos", "max_seconds"});

@@ -56,9 +56,13 @@ struct ExploreOptions {
   double advance_blind_s = 0.3;
 
   // Localisation: how far a detection's predicted global position may lie from the marker it
-  // is matched with in the previous photo (chaining) or from the origin.
+  // is matched with in the previous photo (chaining) or from the origin, and how far the pose it
+  // implies may turn from dead reckoning's heading. The heading gate is loose (timed turns vary
+  // by a few degrees, evasions by more) but rejects the corner confusion: two wall markers the
+  // same distance from a corner put the robot at nearly the same place, a quarter turn apart.
   double match_gate_m = 0.15;
   double origin_gate_m = 0.25;
+  double heading_gate_rad = 45.0 * M_PI / 180.0;
 
   // End condition: the loop is closed when the origin is seen again after this many evasions;
   // or a budget is spent.

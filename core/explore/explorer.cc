@@ -299,11 +299,12 @@ void Explorer::Localise(PhotoRecord& photo) {
   }
   photo.source = PoseSource::kNone;
   // A candidate pose is accepted when it puts the robot within the gate of where dead reckoning
-  // says it is. Only the position is gated: timed turns are the least repeatable motion, and a
-  // marker mistaken for another of the same ID puts the robot a marker spacing away.
+  // says it is, and turned from its heading by less than the (loose) heading gate.
   const auto miss = [&](const Eigen::Isometry3d& T_map_camera) {
     if (!predicted_base_) return 0.0;
     const geometry::Pose2 base = localise::BasePose(T_map_camera, mount, photo.pan_rad);
+    if (std::abs(geometry::WrapAngle(base.yaw - predicted_base_->yaw)) > options_.heading_gate_rad)
+      return std::numeric_limits<double>::infinity();
     return std::hypot(base.x - predicted_base_->x, base.y - predicted_base_->y);
   };
   if (T_map_origin_) {

@@ -96,6 +96,12 @@ void CheckExpectations(const Expectations& expect, bool have_truth, RunReport& r
     return;
   }
   const Evaluation& e = *report.joint.truth;
+  // The error figures cover matched markers only: a marker placed far from every true one of its
+  // ID (a mis-association) makes the map wrong however small they are.
+  if (e.markers_spurious > 0) {
+    failures.push_back(std::to_string(e.markers_spurious) +
+                       " map markers lie far from every true marker of their ID");
+  }
   if (expect.max_marker_error_m && e.marker_error_max_m > *expect.max_marker_error_m) {
     failures.push_back("largest marker error " + Cm(e.marker_error_max_m) + " cm > " +
                        Cm(*expect.max_marker_error_m) + " cm");

@@ -57,6 +57,20 @@ TEST(Report, ExpectationsAreJudgedOnTheJointMap) {
   EXPECT_THAT(ReportMarkdown(r), HasSubstr("NOT met"));
 }
 
+// Errors are measured on matched markers only, so a mis-associated marker fails the map on its
+// own, even with small errors elsewhere.
+TEST(Report, ASpuriousMarkerFailsTheMap) {
+  RunReport r = Sample();
+  Expectations expect;
+  expect.max_marker_rms_m = 0.02;
+  CheckExpectations(expect, true, r);
+  EXPECT_TRUE(r.failures.empty());
+  r.joint.truth->markers_spurious = 2;
+  CheckExpectations(expect, true, r);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_THAT(r.failures[0], HasSubstr("2 map markers lie far from every true marker"));
+}
+
 // The map as built is evaluated in its own column: the joint column holds only the joint map.
 TEST(Report, TheMapAsBuiltHasItsOwnColumn) {
   RunReport r = Sample();
