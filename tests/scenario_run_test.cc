@@ -93,6 +93,20 @@ TEST(ThesisTest1, TheScenariosSeedMapsWithinTheBars) {
 
 TEST(ThesisTest1, AnotherSeedExploresToTheEnd) { ExpectAWholeRun(2, Scratch("test1_seed2")); }
 
+// The L-shaped room's loop turns at corners where two wall markers sit the same distance from
+// the corner: a sighting of one fits the other a quarter turn away. Localisation must not take
+// it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
+// 3.1 m trajectory error, 27 of 29 markers misplaced).
+TEST(LRoomLoop, TheEstimateFollowsTheTruthRoundTheCorners) {
+  const fs::path out = Scratch("l_room_loop");
+  RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
+  const nlohmann::json r = Report(out);
+  EXPECT_EQ(r["collisions"].get<int>(), 0);
+  EXPECT_LT(r["mapped"]["ate_m"].get<double>(), 0.25);
+  EXPECT_GE(r["mapped"]["markers_matched"].get<int>(), 10);
+  EXPECT_LE(r["mapped"]["markers_spurious"].get<int>(), 1);
+}
+
 TEST(ScenarioRun, BadScenarioIsExitCodeTwoNamingTheField) {
   const fs::path dir = Scratch("bad");
   fs::create_directories(dir);

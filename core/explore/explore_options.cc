@@ -111,7 +111,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
-    o.heading_gate_rad = f->PositiveNumberOr("heading_gate_deg", o.heading_gate_rad / kDeg) * kDeg;
+    if (auto gate = f->Optional("heading_gate_deg"))
+      o.heading_gate_rad = gate->Number(1, 180) * kDeg;
   }
   if (auto f = config.Optional("end")) {
     f->ExpectOnlyKeys({"loop_evasions", "max_photos", "max_seconds"});
