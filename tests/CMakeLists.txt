@@ -43,4 +43,5 @@ target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_co
 add_dependencies(cli_bad_input_test otslam)
 
 # The inputs the fuzzers found crashing a parser (tests/fuzz, tools/fuzz.sh), fed to it again.
-otslam_test(fuzz_findings_test SOURCES fuzz_findings_test.cc LINK otslam_core)
+# TIMEOUT: one of them hung a parser; each takes milliseconds.
+otslam_test(fuzz_findings_test SOURCES fuzz_findings_test.cc LINK otslam_core TIMEOUT 10)

@@ -279,7 +279,7 @@ std::vector<BrokenCase> Cases() {
                             kCamera.substr(kCamera.find("distortion_coefficients"))}},
        kDetect,
        "camera.yaml",
-       {"field 'camera_matrix'", "expected a 3x3 matrix"}},
+       {"field 'camera_matrix'", "missing (it is required)"}},
       {"calibration-negative-focal-length",
        {{"camera.yaml", Replace(kCamera, "595.03", "-595.03")}},
        kDetect,
@@ -289,7 +289,8 @@ std::vector<BrokenCase> Cases() {
        {{"camera.yaml", "just some text\n"}},
        kDetect,
        "camera.yaml",
-       {"not an OpenCV FileStorage file", "Input file is invalid"}},
+       {"expected a map with image_width, image_height, camera_matrix and "
+        "distortion_coefficients"}},
 
       // Maps, read back by a resumed run.
       {"map-truncated",

@@ -47,22 +47,36 @@ TEST(FuzzFindings, MapNumberTooLargeForADouble) {
                         "overflow parsing '1e3080'"));
 }
 
-// A calibration file whose top level is a string, not a map: OpenCV asserted (isMap) inside
-// FileStorage::operator[] and its exception ended the program.
+// Calibration files were read with OpenCV's cv::FileStorage until it hung on one; they are now
+// read with yaml-cpp (core/camera/camera_model.cc). The three inputs that broke OpenCV's reader:
+
+// The top level was a string to OpenCV, which asserted (isMap) inside FileStorage::operator[];
+// its exception ended the program. yaml-cpp reads a map with one odd key.
 TEST(FuzzFindings, CameraFileWhoseTopLevelIsNotAMap) {
   const auto file = kFindings / "camera_file/finding-top-level-not-a-map.yaml";
   EXPECT_THAT(ErrorOf([&] { camera::LoadCameraModel(file); }),
-              HasSubstr("finding-top-level-not-a-map.yaml: expected a map with image_width, "
-                        "image_height, camera_matrix and distortion_coefficients"));
+              HasSubstr("finding-top-level-not-a-map.yaml:2: field 'image_width': missing"));
 }
 
-// A broken flow map in a calibration file: OpenCV's YAML reader threw std::length_error
-// (not a cv::Exception), which nothing caught.
+// A broken flow map: OpenCV's YAML reader threw std::length_error (not a cv::Exception),
+// which nothing caught.
 TEST(FuzzFindings, CameraFileThatOpenCvsReaderCannotSize) {
   const auto file = kFindings / "camera_file/finding-length-error.yaml";
   EXPECT_THAT(ErrorOf([&] { camera::LoadCameraModel(file); }),
-              HasSubstr("finding-length-error.yaml: not an OpenCV FileStorage file (OpenCV's "
-                        "reader failed: basic_string::_M_create)"));
+              HasSubstr("finding-length-error.yaml:2: not valid YAML: end of map flow not found"));
+}
+
+// 32 bytes on which OpenCV 4.6's cv::FileStorage::open never returns (ctest's TIMEOUT for this
+// suite fails the test if it hangs again). "---th: 320" starts the top-level map in column 3;
+// the less indented next line "ima-" ends it, and OpenCV's parser then skips three characters
+// it takes for a "..." or "---" document marker. The fourth, '-', is neither a new document
+// ("---") nor anything its directive loop consumes or rejects after the first document, so the
+// loop spins on it (persistence_yml.cpp, YAMLParser::parse). "%YAML:1.0\n---\na: 1\n...\n-x"
+// hangs it the same way.
+TEST(FuzzFindings, CameraFileOnWhichOpenCvsReaderNeverReturns) {
+  const auto file = kFindings / "camera_file/finding-hang.yaml";
+  EXPECT_THAT(ErrorOf([&] { camera::LoadCameraModel(file); }),
+              HasSubstr("finding-hang.yaml:2: field 'image_width': missing"));
 }
 
 }  // namespace

@@ -1,12 +1,13 @@
 #include "core/camera/camera_model.h"
 
+#include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
-#include <sstream>
+#include <vector>
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
+#include "core/io/yaml_fields.h"
 
 namespace otslam::camera {
 
@@ -94,80 +95,63 @@ CameraModel ThesisCamera() {
 
 namespace {
 
-// What OpenCV said about a file it could not read, as one line: a parse error carries
-// "FILE(LINE): what" where the exception's function name belongs (persistence.cpp), another
-// cv::Exception its description. OpenCV's parser also lets standard exceptions through
-// (std::length_error for some broken files).
-io::InputError FileStorageError(const std::filesystem::path& file, const std::string& field,
-                                const std::string& expected, const std::exception& error) {
-  const auto* e = dynamic_cast<const cv::Exception*>(&error);
-  if (!e) {
-    return io::InputError(file, 0, field,
-                          expected + " (OpenCV's reader failed: " + error.what() + ")");
+// An OpenCV matrix as its FileStorage YAML writes it: !!opencv-matrix {rows, cols, dt, data}
+// with a single-channel element type. Only the element count is returned; the shape is
+// checked by the caller, which knows what it expects.
+std::vector<double> ReadOpenCvMatrix(const io::YamlField& field, int* rows, int* cols) {
+  if (!field.IsMap()) field.Fail("expected an OpenCV matrix (rows, cols, dt, data)");
+  field.ExpectOnlyKeys({"rows", "cols", "dt", "data"});
+  *rows = field.Required("rows").Integer(1, 16);
+  *cols = field.Required("cols").Integer(1, 16);
+  // One letter per element type (u8, s8, u16, s16, s32, f32, f64); "3d" and the like are
+  // multi-channel matrices, which no calibration has.
+  field.Required("dt").Choice({"u", "c", "w", "s", "i", "f", "d"});
+  const io::YamlField data = field.Required("data");
+  const std::vector<io::YamlField> elements = data.Elements();
+  if (elements.size() != static_cast<size_t>(*rows * *cols)) {
+    data.Fail("expected rows x cols = " + std::to_string(*rows * *cols) + " numbers, got " +
+              std::to_string(elements.size()));
   }
-  const std::string prefix = file.string() + "(";
-  const size_t end = e->func.find("): ", prefix.size());
-  if (e->code == cv::Error::StsParseError && e->func.rfind(prefix, 0) == 0 &&
-      end != std::string::npos) {
-    int line = 0;
-    std::from_chars(e->func.data() + prefix.size(), e->func.data() + end, line);
-    return io::InputError(file, line, field, expected + ": " + e->func.substr(end + 3));
-  }
-  return io::InputError(file, 0, field, expected + " (OpenCV: " + e->err + ")");
+  std::vector<double> values;
+  for (const io::YamlField& element : elements) values.push_back(element.Number());
+  return values;
 }
 
 }  // namespace
 
+// Read with yaml-cpp, not cv::FileStorage: OpenCV 4.6's YAML reader never returns on some
+// broken files (tests/fuzz_findings_test.cc), and yaml-cpp gives the line of every mistake.
+// OpenCV's "%YAML:1.0" first line is an unknown directive to yaml-cpp, which it skips.
 CameraModel LoadCameraModel(const std::filesystem::path& file) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(file.string(), cv::FileStorage::READ)) {
-      throw io::InputError(file, 0, "", "cannot open the file");
-    }
-  } catch (const io::InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw FileStorageError(file, "", "not an OpenCV FileStorage file", e);
+  const io::YamlField root = io::YamlField::LoadFile(file);
+  if (!root.IsMap()) {
+    root.Fail(
+        "expected a map with image_width, image_height, camera_matrix and "
+        "distortion_coefficients");
   }
-  const cv::FileNode root = fs.root();
-  if (!root.isMap()) {
-    throw io::InputError(file, 0, "",
-                         "expected a map with image_width, image_height, camera_matrix and "
-                         "distortion_coefficients");
-  }
-  auto read_int = [&](const char* key) {
-    const cv::FileNode node = root[key];
-    if (node.empty() || !node.isInt()) throw io::InputError(file, 0, key, "expected an integer");
-    return static_cast<int>(node);
-  };
   CameraModel model;
-  model.width = read_int("image_width");
-  model.height = read_int("image_height");
-  cv::Mat k, d;
-  for (auto [key, matrix] : {std::pair{"camera_matrix", &k}, {"distortion_coefficients", &d}}) {
-    try {
-      root[key] >> *matrix;
-    } catch (const std::exception& e) {
-      throw FileStorageError(file, key, "expected an OpenCV matrix", e);
-    }
+  model.width = root.Required("image_width").Integer(1, 1 << 16);
+  model.height = root.Required("image_height").Integer(1, 1 << 16);
+  int rows = 0, cols = 0;
+  const io::YamlField k_field = root.Required("camera_matrix");
+  const std::vector<double> k = ReadOpenCvMatrix(k_field, &rows, &cols);
+  if (rows != 3 || cols != 3) k_field.Fail("expected a 3x3 matrix");
+  if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0) {
+    k_field.Fail("expected a pinhole camera matrix [fx 0 cx, 0 fy cy, 0 0 1]");
   }
-  if (k.rows != 3 || k.cols != 3 || k.channels() != 1) {
-    throw io::InputError(file, 0, "camera_matrix", "expected a 3x3 matrix");
+  const io::YamlField d_field = root.Required("distortion_coefficients");
+  const std::vector<double> d = ReadOpenCvMatrix(d_field, &rows, &cols);
+  if ((rows != 1 && cols != 1) || (d.size() != 4 && d.size() != 5)) {
+    d_field.Fail("expected 4 or 5 coefficients (k1 k2 p1 p2 [k3])");
   }
-  if ((d.total() != 4 && d.total() != 5) || d.channels() != 1) {
-    throw io::InputError(file, 0, "distortion_coefficients",
-                         "expected 4 or 5 coefficients (k1 k2 p1 p2 [k3])");
-  }
-  k.convertTo(k, CV_64F);
-  d.convertTo(d, CV_64F);
-  model.fx = k.at<double>(0, 0);
-  model.fy = k.at<double>(1, 1);
-  model.cx = k.at<double>(0, 2);
-  model.cy = k.at<double>(1, 2);
+  model.fx = k[0];
+  model.fy = k[4];
+  model.cx = k[2];
+  model.cy = k[5];
   model.distortion = {};
-  for (size_t i = 0; i < d.total(); ++i) model.distortion[i] = d.at<double>(static_cast<int>(i));
+  std::copy(d.begin(), d.end(), model.distortion.begin());
   std::string why;
-  if (!model.IsValid(&why)) throw io::InputError(file, 0, "camera_matrix", why);
+  if (!model.IsValid(&why)) k_field.Fail(why);
   return model;
 }
 

@@ -1,7 +1,8 @@
 // The pinhole camera with OpenCV's 5-parameter lens distortion, shared by the detector, the
 // pose solver and the simulator's renderer so that all three agree on what a pixel means.
 // Files are OpenCV FileStorage YAML with the keys camera_matrix, distortion_coefficients,
-// image_width and image_height (what OpenCV's own calibration samples write).
+// image_width and image_height (what OpenCV's own calibration samples write), read with
+// yaml-cpp and written with OpenCV.
 #pragma once
 
 #include <Eigen/Core>

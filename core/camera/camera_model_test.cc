@@ -74,12 +74,12 @@ std::string LoadError(const std::string& text) {
 
 TEST(CameraModel, BadFilesNameTheKey) {
   EXPECT_THAT(LoadError("%YAML:1.0\nimage_width: 640\nimage_height: 480\n"),
-              ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
+              ::testing::HasSubstr("field 'camera_matrix': missing (it is required)"));
   EXPECT_THROW(LoadCameraModel("/nonexistent/camera.yaml"), io::InputError);
 }
 
-// A matrix of three-channel elements ("dt: 3d") passed the 3x3 check and was read as if its
-// elements were numbers.
+// A matrix of three-channel elements ("dt: 3d") once passed the 3x3 check and was read as if
+// its elements were numbers.
 TEST(CameraModel, MultiChannelMatricesAreRejected) {
   std::string data = "300";  // 3x3 elements of 3 numbers each
   for (int i = 1; i < 27; ++i) data += ", 300";
@@ -88,15 +88,39 @@ TEST(CameraModel, MultiChannelMatricesAreRejected) {
                         data +
                         "]}\ndistortion_coefficients: !!opencv-matrix {rows: 1, cols: 5, dt: d, "
                         "data: [0, 0, 0, 0, 0]}\n"),
-              ::testing::HasSubstr("field 'camera_matrix': expected a 3x3 matrix"));
+              ::testing::HasSubstr("field 'camera_matrix.dt': expected one of u, c, w, s, i, f, "
+                                   "d, got '3d'"));
 }
 
-// OpenCV's parse errors are one line with the line number, not its four-line report.
+// yaml-cpp reports a syntax error where it notices it: the unclosed list at the end of the file.
 TEST(CameraModel, ParseErrorsNameTheLine) {
   EXPECT_THAT(LoadError("%YAML:1.0\nimage_width: 640\ncamera_matrix: [1, 2\n"),
               ::testing::EndsWith(
-                  "otslam_camera_bad.yaml:3: not an OpenCV FileStorage file: Missing , between "
-                  "the elements"));
+                  "otslam_camera_bad.yaml:4: not valid YAML: end of sequence flow not found"));
+}
+
+// What OpenCV's calibration sample writes beside the calibration (and with four coefficients,
+// in a column, as float) loads; what the file says must not be silently dropped.
+TEST(CameraModel, ReadsOpenCvCalibrationFiles) {
+  const std::string opencv_sample =
+      "%YAML:1.0\n---\ncalibration_time: \"Sun 13 Dec 2026\"\nnr_of_frames: 37\n"
+      "image_width: 640\nimage_height: 480\nflags: 0\n"
+      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: f\n"
+      "   data: [ 5.9503e+02, 0., 3.112e+02, 0., 5.9944e+02, 2.3744e+02, 0., 0., 1. ]\n"
+      "distortion_coefficients: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n"
+      "   data: [ 3.866e-02, 2.162e-01, -3.78e-03, -4.5e-04 ]\n"
+      "avg_reprojection_error: 2.1e-01\n";
+  EXPECT_EQ(LoadError(opencv_sample), "no error");
+  std::string skewed = opencv_sample;
+  skewed.replace(skewed.find("5.9503e+02, 0."), 14, "5.9503e+02, 3.");
+  EXPECT_THAT(LoadError(skewed),
+              ::testing::HasSubstr("otslam_camera_bad.yaml:8: field 'camera_matrix': expected a "
+                                   "pinhole camera matrix [fx 0 cx, 0 fy cy, 0 0 1]"));
+  std::string short_data = opencv_sample;
+  short_data.replace(short_data.find("-4.5e-04"), 8, "");
+  EXPECT_THAT(LoadError(short_data),
+              ::testing::HasSubstr("field 'distortion_coefficients.data': expected rows x cols = "
+                                   "4 numbers, got 3"));
 }
 
 TEST(CameraModel, IsValidExplains) {

@@ -1,5 +1,6 @@
 // Camera calibration files (core/camera/camera_model, written by otslam calibrate): OpenCV
-// FileStorage YAML, loaded into a valid camera model or rejected with an io::InputError.
+// FileStorage YAML (read with yaml-cpp), loaded into a valid camera model or rejected with an
+// io::InputError.
 #include "core/camera/camera_model.h"
 #include "core/io/input_error.h"
 #include "tests/fuzz/fuzz_support.h"
