@@ -35,3 +35,7 @@ otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)
 
 # Navigation: the world as a layout and a map, for planning on the true room and for tests.
 target_sources(otslam_sim PRIVATE nav_layout.cc)
+
+# Faults injected behind the HAL (a scenario's faults: section).
+target_sources(otslam_sim PRIVATE faults.cc)
+otslam_test(sim_faults_test SOURCES faults_test.cc LINK otslam_sim)

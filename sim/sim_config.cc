@@ -27,6 +27,7 @@ SimConfig LoadSimConfig(const std::filesystem::path& scenario) {
   if (auto seed = sim.Optional("seed")) {
     config.seed = static_cast<std::uint64_t>(seed->Integer(0, 2147483647));
   }
+  if (auto faults = root.Optional("faults")) config.faults = LoadFaultOptions(*faults);
   return config;
 }
 
@@ -37,6 +38,7 @@ std::unique_ptr<SimRobot> OpenSimRobot(const SimConfig& config) {
   SimOptions options;
   options.start = config.start;
   options.seed = config.seed;
+  options.faults = config.faults;
   if (!config.camera.empty()) options.camera = camera::LoadCameraModel(config.camera);
   std::string error;
   if (!ParseBatteryLevel(config.battery, model.battery, &options.battery_level, &error)) {

@@ -10,6 +10,7 @@
 
 #include "core/geometry/pose2.h"
 #include "hal/registry.h"
+#include "sim/faults.h"
 #include "sim/sim_robot.h"
 
 namespace otslam::sim {
@@ -22,10 +23,11 @@ struct SimConfig {
   geometry::Pose2 start;            // the file says {x, y, yaw_deg}: metres, metres, degrees
   std::string battery = "nominal";  // full, nominal, low or a state of charge 0..1
   std::uint64_t seed = 1;
+  FaultOptions faults;  // the scenario's `faults:` section (beside `sim:`); none by default
 };
 
-// Reads the `sim:` section of a scenario file; throws io::InputError naming the file, the line
-// and the field.
+// Reads the `sim:` and `faults:` sections of a scenario file; throws io::InputError naming the
+// file, the line and the field.
 SimConfig LoadSimConfig(const std::filesystem::path& scenario);
 
 // Loads the world, the robot model and the camera a config names and builds the robot. Throws

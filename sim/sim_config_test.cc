@@ -95,5 +95,23 @@ TEST(SimConfig, BadScenariosNameTheField) {
               HasSubstr("field 'sim.start': missing"));
 }
 
+// The faults: section beside sim: reaches the robot behind the HAL.
+TEST(SimConfig, TheFaultsSectionReachesTheRobot) {
+  const auto file =
+      WriteScenario("faulty.yaml", kGood + "faults:\n  ultrasonic: {missed_echo_probability: 1}\n");
+  const SimConfig config = LoadSimConfig(file);
+  EXPECT_EQ(config.faults.ultrasonic.missed_echo_probability, 1.0);
+  auto robot = OpenSimRobot(config);
+  // Facing the north wall 0.9 m away: the robot without the fault hears it.
+  EXPECT_FALSE(robot->range().Measure()->distance_m);
+  EXPECT_TRUE(OpenSimRobot(LoadSimConfig(WriteScenario("good.yaml", kGood)))
+                  ->range()
+                  .Measure()
+                  ->distance_m);
+  EXPECT_THAT(ErrorOf(WriteScenario("badfault.yaml",
+                                    kGood + "faults:\n  drive: {left_speed_factor: -1}\n")),
+              HasSubstr("field 'faults.drive.left_speed_factor': expected a number from 0 to 1.5"));
+}
+
 }  // namespace
 }  // namespace otslam::sim

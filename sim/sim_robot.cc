@@ -40,7 +40,7 @@ bool SimOptions::IsValid(std::string* error) const {
     return fail("the battery level must be at most 1");
   }
   if (!(trajectory_period_s > 0.0)) return fail("the trajectory period must be positive");
-  return camera.IsValid(error) && renderer.IsValid(error);
+  return camera.IsValid(error) && renderer.IsValid(error) && faults.IsValid(error);
 }
 
 SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
@@ -51,6 +51,9 @@ SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
           model_.battery, model_.motor.driver_drop_v,
           options_.battery_level < 0.0 ? model_.battery.nominal_level : options_.battery_level),
       rng_(options_.seed),
+      faults_(options_.faults, options_.seed),
+      // sag_per_minute of the capacity each minute: capacity_ah * sag * 60 amperes.
+      sag_current_a_(model_.battery.capacity_ah * options_.faults.battery.sag_per_minute * 60.0),
       step_(hal::Seconds(model_.physics_step_s)) {
   assert(model_.IsValid(nullptr));
   assert(options_.IsValid(nullptr));
@@ -64,7 +67,7 @@ SimRobot::~SimRobot() = default;
 
 void SimRobot::StepOnce() {
   physics_.Step(battery_.MotorFactor());
-  battery_.Drain(physics_.MotorCurrent(), model_.physics_step_s);
+  battery_.Drain(physics_.MotorCurrent() + sag_current_a_, model_.physics_step_s);
   now_ += step_;
   ++steps_;
   truth_.pose = physics_.Pose();
@@ -106,7 +109,7 @@ hal::Status SimRobot::Run(hal::Motion motion, hal::Duration duration) {
   const double right_factor = common * (1.0 + model_.variation.side_speed_sd * unit(rng_));
   const SideDirections dir = DirectionsOf(motion);
   const double duty = model_.drive.primitive_duty;
-  physics_.SetDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);
+  SetSideDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);
   hal::Status status = WaitFor(hal::Seconds(std::max(0.0, seconds + jitter)));
   physics_.SetDuty(0.0, 0.0);
   Sample();
@@ -117,8 +120,13 @@ hal::Status SimRobot::SetWheelDuty(double left, double right) {
   if (!(std::abs(left) <= 1.0 && std::abs(right) <= 1.0)) {
     return {hal::StatusCode::kInvalidArgument, "drive: wheel duty must be in [-1, 1]"};
   }
-  physics_.SetDuty(left, right);
+  SetSideDuty(left, right);
   return {};
+}
+
+void SimRobot::SetSideDuty(double left, double right) {
+  const DriveFaults& side = options_.faults.drive;
+  physics_.SetDuty(left * side.left_speed_factor, right * side.right_speed_factor);
 }
 
 hal::Status SimRobot::Stop() {
@@ -133,10 +141,13 @@ hal::Status SimRobot::SetAngle(double angle_rad) {
             "pan: " + std::to_string(angle_rad) + " rad is outside the servo's range [" +
                 std::to_string(mount.pan_min_rad) + ", " + std::to_string(mount.pan_max_rad) + "]"};
   }
-  const double travel = std::abs(angle_rad - truth_.pan_rad);
+  const double travel = std::abs(angle_rad - pan_commanded_rad_);
   hal::Status status =
       WaitFor(hal::Seconds(travel / mount.pan_speed_radps + (travel > 0 ? mount.pan_settle_s : 0)));
-  truth_.pan_rad = angle_rad;
+  if (travel > 0) {
+    pan_commanded_rad_ = angle_rad;
+    truth_.pan_rad = std::clamp(faults_.ServoEnd(angle_rad), mount.pan_min_rad, mount.pan_max_rad);
+  }
   return status;
 }
 
@@ -185,13 +196,21 @@ cv::Mat SimRobot::RenderView(const Eigen::Isometry3d& T_world_camera,
 hal::Result<hal::Photo> SimRobot::Capture() {
   // Rendered at the middle of the exposure, where the photo's stamp is.
   const hal::Duration half = hal::Seconds(model_.camera.photo_time_s / 2);
+  const FaultInjector::PhotoFault fault = faults_.NextPhoto();
   if (hal::Status waited = WaitFor(half); !waited.ok()) return waited;
+  if (fault == FaultInjector::PhotoFault::kDropped) {
+    if (hal::Status waited = WaitFor(half); !waited.ok()) return waited;
+    return hal::Status(hal::StatusCode::kTimeout,
+                       "camera: no frame came (simulated fault: a dropped photo)");
+  }
   hal::Photo photo;
   try {
     photo.image = RenderView(CameraPose(), options_.camera, false);
   } catch (const std::runtime_error& e) {
     return hal::Status(hal::StatusCode::kDeviceError, std::string("camera: ") + e.what());
   }
+  // Rendered all the same, so that the run's noise stays that of the run without the fault.
+  if (fault == FaultInjector::PhotoFault::kBlack) photo.image.setTo(0);
   photo.stamp = now_;
   photo.number = ++photos_taken_;
   Sample();
@@ -222,6 +241,7 @@ hal::Result<hal::RangeReading> SimRobot::Measure() {
     const double d = *nearest + noise;
     if (d <= us.max_range_m) reading.distance_m = std::max(us.min_range_m, d);
   }
+  reading.distance_m = faults_.Echo(reading.distance_m);
   return reading;
 }
 

@@ -17,6 +17,7 @@
 #include "core/geometry/pose2.h"
 #include "hal/robot.h"
 #include "sim/battery.h"
+#include "sim/faults.h"
 #include "sim/renderer.h"
 #include "sim/robot_model.h"
 #include "sim/skid_steer.h"
@@ -39,6 +40,7 @@ struct SimOptions {
   double trajectory_period_s = 0.1;                     // ground-truth samples between events
   camera::CameraModel camera = camera::ThesisCamera();  // the robot's camera (true intrinsics)
   RendererOptions renderer = DefaultRendererOptions();  // sensor effects of every photo
+  FaultOptions faults;                                  // none by default
 
   bool IsValid(std::string* error) const;
 };
@@ -113,7 +115,8 @@ class SimRobot : public hal::Robot,
   hal::Status Stop() override;
   // hal::PanServo
   hal::Status SetAngle(double angle_rad) override;
-  double Angle() const override { return truth_.pan_rad; }
+  // What the servo was told: the HAL cannot see where a jittering servo really ended.
+  double Angle() const override { return pan_commanded_rad_; }
   hal::PanRange Range() const override;
   // hal::Camera
   hal::Result<hal::Photo> Capture() override;
@@ -122,12 +125,17 @@ class SimRobot : public hal::Robot,
 
   void StepOnce();
   void Sample();
+  // Each side's duty as the motors get it, after a slower or stalled side.
+  void SetSideDuty(double left, double right);
 
   RobotModel model_;
   SimOptions options_;
   SkidSteer physics_;
   Battery battery_;
   std::mt19937_64 rng_;
+  FaultInjector faults_;
+  double sag_current_a_ = 0.0;  // the battery sag as a current drawn all the time
+  double pan_commanded_rad_ = 0.0;
   GroundTruth truth_;
   hal::Timestamp now_{};
   hal::Duration step_{};

@@ -35,6 +35,12 @@ if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
               TIMEOUT 900)
   target_compile_definitions(scenario_run_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
   add_dependencies(scenario_run_test otslam)
+
+  # The fault scenarios (scenarios/faults/), one short run each.
+  otslam_test(fault_scenarios_test SOURCES fault_scenarios_test.cc LINK otslam_core LABELS heavy
+              TIMEOUT 600)
+  target_compile_definitions(fault_scenarios_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+  add_dependencies(fault_scenarios_test otslam)
 endif()
 
 # Broken input files through the real program: exit code 2 and one clear message each.

@@ -81,6 +81,14 @@ void CheckExpectations(const Expectations& expect, bool have_truth, RunReport& r
   if (expect.completed && !report.completed) {
     failures.push_back("the mission did not complete (" + report.end_reason + ")");
   }
+  if (expect.stops_because && report.completed) {
+    failures.push_back("the mission completed; expected it to stop because of '" +
+                       *expect.stops_because + "'");
+  } else if (expect.stops_because &&
+             report.end_reason.find(*expect.stops_because) == std::string::npos) {
+    failures.push_back("the mission stopped (" + report.end_reason + "), not because of '" +
+                       *expect.stops_because + "'");
+  }
   if (expect.no_collision && have_truth && report.collisions > 0) {
     failures.push_back(std::to_string(report.collisions) + " collisions");
   }

@@ -71,6 +71,29 @@ TEST(Report, ASpuriousMarkerFailsTheMap) {
   EXPECT_THAT(r.failures[0], HasSubstr("2 map markers lie far from every true marker"));
 }
 
+// A fault scenario's run must stop, and for the reason it names.
+TEST(Report, AStopMustHaveTheExpectedReason) {
+  RunReport r = Sample();
+  Expectations expect;
+  expect.completed = false;
+  expect.stops_because = "camera";
+  CheckExpectations(expect, true, r);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0], "the mission completed; expected it to stop because of 'camera'");
+  r.completed = false;
+  r.end_reason = "budget spent: 150 photos";
+  CheckExpectations(expect, true, r);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0],
+            "the mission stopped (budget spent: 150 photos), not because of 'camera'");
+  r.end_reason = "HAL error during A (camera): timeout: camera: no frame came";
+  CheckExpectations(expect, true, r);
+  EXPECT_TRUE(r.failures.empty());
+  r.collisions = 1;
+  CheckExpectations(expect, true, r);
+  EXPECT_EQ(r.failures.size(), 1u);  // stopping is no excuse for a collision
+}
+
 // The map as built is evaluated in its own column: the joint column holds only the joint map.
 TEST(Report, TheMapAsBuiltHasItsOwnColumn) {
   RunReport r = Sample();

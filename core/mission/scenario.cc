@@ -36,7 +36,7 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   if (auto expect = root.Optional("expect")) {
     expect->ExpectOnlyKeys({"completed", "no_collision", "min_markers", "max_marker_error_m",
                             "max_marker_rms_m", "max_extent_error", "goal_within_m",
-                            "min_relocalised"});
+                            "min_relocalised", "stops_because"});
     Expectations& e = s.expect;
     e.completed = expect->BoolOr("completed", e.completed);
     e.no_collision = expect->BoolOr("no_collision", e.no_collision);
@@ -46,6 +46,14 @@ Scenario LoadScenario(const std::filesystem::path& file) {
     if (auto v = expect->Optional("max_extent_error")) e.max_extent_error = v->PositiveNumber();
     if (auto v = expect->Optional("goal_within_m")) e.goal_within_m = v->PositiveNumber();
     if (auto v = expect->Optional("min_relocalised")) e.min_relocalised = v->Integer(0, 1000);
+    if (auto v = expect->Optional("stops_because")) {
+      e.stops_because = v->String();
+      if (e.stops_because->empty()) v->Fail("expected the text the end reason must contain");
+      if (expect->BoolOr("completed", false)) {
+        v->Fail("a run cannot both complete and stop; leave out completed: true");
+      }
+      e.completed = false;
+    }
   }
   return s;
 }

@@ -26,6 +26,9 @@ struct Expectations {
   // Relocalisation (relocalise missions): at least this many poses found within 5 cm and 5
   // degrees; a confident wrong answer always fails the run.
   std::optional<int> min_relocalised;
+  // A run that must stop safely and say why (a fault scenario): it ends without completing and
+  // its end reason contains this text. Implies completed: false.
+  std::optional<std::string> stops_because;
 };
 
 struct Scenario {

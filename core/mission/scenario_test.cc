@@ -51,6 +51,19 @@ TEST(Scenario, BadFilesNameTheField) {
               HasSubstr("mission.explore.end.max_photos"));
   EXPECT_THAT(ErrorOf("sim: {a: 1}\nmission: {type: explore, config: nowhere.yaml}\n"),
               HasSubstr("nowhere.yaml"));
+  EXPECT_THAT(ErrorOf("sim: {a: 1}\nmission: {type: explore}\n"
+                      "expect: {completed: true, stops_because: camera}\n"),
+              HasSubstr("field 'expect.stops_because': a run cannot both complete and stop"));
+}
+
+TEST(Scenario, AStopExpectationImpliesNotCompleted) {
+  const Scenario s = LoadScenario(Write("stop.yaml",
+                                        "sim: {world: w.yaml}\n"
+                                        "faults: {camera: {dropped_photo_probability: 0.1}}\n"
+                                        "mission: {type: explore}\n"
+                                        "expect: {stops_because: camera}\n"));
+  EXPECT_FALSE(s.expect.completed);
+  EXPECT_EQ(s.expect.stops_because, "camera");
 }
 
 }  // namespace

@@ -1,0 +1,73 @@
+// The fault scenarios (scenarios/faults/, sim/faults.h) through the real `otslam run`: the real
+// simulator injects one fault behind the HAL, the real exploration, detector, map and
+// optimisers meet it, and the run must do what its scenario expects: complete with its map
+// within the bars, or stop safely (no collision, the motors stopped, a loadable map) and say
+// why. One short run each (about 30 s of robot time, 25 s of CPU in a debug build).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/map/map_file.h"
+#include "core/mission/scenario.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string output;
+};
+
+Outcome RunOtslam(const std::string& args) {
+  const std::string command = std::string(OTSLAM_BINARY) + " run " + args + " --no-progress 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class FaultScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FaultScenario, DoesWhatItExpects) {
+  const fs::path scenario =
+      fs::path(OTSLAM_SOURCE_DIR) / "scenarios/faults" / (std::string(GetParam()) + ".yaml");
+  const otslam::mission::Expectations expect = otslam::mission::LoadScenario(scenario).expect;
+  const fs::path out = fs::temp_directory_path() / ("otslam_fault_" + std::string(GetParam()));
+  fs::remove_all(out);
+  const Outcome run = RunOtslam(scenario.string() + " --out " + out.string());
+  std::ifstream in(out / "report.json");
+  ASSERT_TRUE(in) << run.output;
+  const nlohmann::json r = nlohmann::json::parse(in);
+  EXPECT_TRUE(r["expectations_met"].get<bool>()) << r["failures"].dump(1);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(r["collisions"].get<int>(), 0);
+  if (expect.stops_because) {
+    EXPECT_FALSE(r["completed"].get<bool>());
+    EXPECT_THAT(r["end_reason"].get<std::string>(), ::testing::HasSubstr(*expect.stops_because));
+  } else {
+    EXPECT_TRUE(r["completed"].get<bool>()) << r["end_reason"];
+  }
+  // Stopped or not, the map the run saved loads.
+  EXPECT_NO_THROW(otslam::map::LoadMap(out / "map.json"));
+}
+
+// Faults the exploration copes with today.
+INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
+                         ::testing::Values("missed-echoes", "dropped-photos", "black-photos",
+                                           "servo-jitter"));
+
+// Faults it does not cope with yet (docs/reliability.md says what happens): kept here so that
+// `--gtest_also_run_disabled_tests` shows it, and enabled when the exploration copes.
+INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
+                         ::testing::Values("spurious-echoes", "slow-left-side", "battery-sag"));
+
+}  // namespace
