@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -41,7 +42,9 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   const fs::path scenario =
       fs::path(OTSLAM_SOURCE_DIR) / "scenarios/faults" / (std::string(GetParam()) + ".yaml");
   const otslam::mission::Expectations expect = otslam::mission::LoadScenario(scenario).expect;
-  const fs::path out = fs::temp_directory_path() / ("otslam_fault_" + std::string(GetParam()));
+  // Per process: other worktrees on the machine run the same tests.
+  const fs::path out =
+      fs::temp_directory_path() / ("otslam_fault_" + std::to_string(getpid()) + "_" + GetParam());
   fs::remove_all(out);
   const Outcome run = RunOtslam(scenario.string() + " --out " + out.string());
   std::ifstream in(out / "report.json");
@@ -58,6 +61,7 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   }
   // Stopped or not, the map the run saved loads.
   EXPECT_NO_THROW(otslam::map::LoadMap(out / "map.json"));
+  if (!HasFailure()) fs::remove_all(out);  // kept to look at when the test fails
 }
 
 // Faults the exploration copes with today.
