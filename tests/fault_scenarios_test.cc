@@ -5,10 +5,8 @@
 // why. One short run each (about 30 s of robot time, 25 s of CPU in a debug build).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,25 +14,11 @@
 
 #include "core/map/map_file.h"
 #include "core/mission/scenario.h"
+#include "tests/run_otslam.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
-
-Outcome RunOtslam(const std::string& args) {
-  const std::string command = std::string(OTSLAM_BINARY) + " run " + args + " --no-progress 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
 
 class FaultScenario : public ::testing::TestWithParam<const char*> {};
 
@@ -46,7 +30,8 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   const fs::path out =
       fs::temp_directory_path() / ("otslam_fault_" + std::to_string(getpid()) + "_" + GetParam());
   fs::remove_all(out);
-  const Outcome run = RunOtslam(scenario.string() + " --out " + out.string());
+  const otslam::cli_testing::Outcome run = otslam::cli_testing::RunOtslam(
+      "run " + scenario.string() + " --out " + out.string() + " --no-progress");
   std::ifstream in(out / "report.json");
   ASSERT_TRUE(in) << run.output;
   const nlohmann::json r = nlohmann::json::parse(in);

@@ -1,6 +1,7 @@
 # Half the ultrasonic readings come back with no echo although a wall is in range (a soft
-# or slanted surface, thesis-test1 otherwise). The camera's distance to the reference marker
-# still triggers every evasion, so the run must complete with its map within the bars.
+# or slanted surface; thesis-test1 otherwise). The run must complete with its map within the
+# bars. In this arena it is the same run as without the fault: the camera starts every evasion
+# (35 cm from the reference marker) before the ultrasonic would (30 cm).
 name: faults-missed-echoes
 description: thesis-test1 with half the echoes lost
 sim:

@@ -1,6 +1,8 @@
 # The left side's motors give 90 % of their speed and force (a worn gearbox; thesis-test1
 # otherwise): every advance curves left and every turn comes out different from Table 3.3. The
 # orientation adjust must keep the robot on its course.
+# Today this fails (a disabled test, docs/reliability.md): it completes with no collision, but
+# the joint map is 7.6 cm RMS, 10.9 cm largest error.
 name: faults-slow-left-side
 description: thesis-test1 with a slower left side
 sim:
