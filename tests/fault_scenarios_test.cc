@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,13 @@ namespace {
 namespace fs = std::filesystem;
 
 class FaultScenario : public ::testing::TestWithParam<const char*> {};
+
+// "missed-echoes" -> "missed_echoes" (test names take no '-').
+std::string TestName(const ::testing::TestParamInfo<const char*>& info) {
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
 
 TEST_P(FaultScenario, DoesWhatItExpects) {
   const fs::path scenario =
@@ -52,11 +60,13 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
 // Faults the exploration copes with today.
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          ::testing::Values("missed-echoes", "dropped-photos", "black-photos",
-                                           "servo-jitter"));
+                                           "servo-jitter"),
+                         TestName);
 
 // Faults it does not cope with yet (docs/reliability.md says what happens): kept here so that
 // `--gtest_also_run_disabled_tests` shows it, and enabled when the exploration copes.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("spurious-echoes", "slow-left-side", "battery-sag"));
+                         ::testing::Values("spurious-echoes", "slow-left-side", "battery-sag"),
+                         TestName);
 
 }  // namespace
