@@ -6,4 +6,5 @@ target_sources(otslam_core PRIVATE layout.cc occupancy_grid.cc planner.cc reloca
                                    navigate_options.cc navigate_mission.cc route_picture.cc
                                    change_detection.cc)
 otslam_test(core_navigate_test SOURCES test_arena.cc planner_test.cc relocalise_test.cc
+                                      change_detection_test.cc
             LINK otslam_core)

@@ -114,7 +114,10 @@ std::vector<MapChange> ChangeDetector::Observe(const geometry::Pose2& pose,
     }
     switch (change.kind) {
       case MapChange::Kind::kMissing:
-        if (m != markers.end()) markers.erase(m);
+        if (m != markers.end()) {
+          missing_.push_back(*m);
+          markers.erase(m);
+        }
         break;
       case MapChange::Kind::kMoved:
       case MapChange::Kind::kNew: {
@@ -131,6 +134,13 @@ std::vector<MapChange> ChangeDetector::Observe(const geometry::Pose2& pose,
     changes_.push_back(change);
   }
   return confirmed;
+}
+
+std::vector<MapMarkerPose> ChangeDetector::ObstacleMarkers(
+    const std::vector<MapMarkerPose>& markers) const {
+  std::vector<MapMarkerPose> obstacles = markers;
+  obstacles.insert(obstacles.end(), missing_.begin(), missing_.end());
+  return obstacles;
 }
 
 }  // namespace otslam::navigate

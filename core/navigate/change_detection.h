@@ -5,7 +5,7 @@
 // "new". A detector miss or a false detection must not rewrite the map, so a change is reported
 // only once `confirmations` stops agree on it. Then the map is updated (a new version: the
 // marker moved, removed or added; the old versions are kept) and its layout rebuilt, so the
-// route can be replanned around a box that moved.
+// route can be replanned around a box that moved. A missing marker's box stays an obstacle.
 #pragma once
 
 #include <string>
@@ -46,6 +46,12 @@ class ChangeDetector {
 
   const std::vector<MapChange>& changes() const { return changes_; }  // all, in order
 
+  // What the layout should be built from: `markers` and the markers found missing. A marker not
+  // seen where it should be says nothing of its box, which may still be there with the marker
+  // turned away or unreadable: the planner keeps clear of it (a marker seen elsewhere, moved, is
+  // evidence, and its box moves with it).
+  std::vector<MapMarkerPose> ObstacleMarkers(const std::vector<MapMarkerPose>& markers) const;
+
  private:
   struct Pending {
     MapChange change;
@@ -56,6 +62,7 @@ class ChangeDetector {
   ChangeOptions options_;
   std::vector<Pending> pending_;
   std::vector<MapChange> changes_;
+  std::vector<MapMarkerPose> missing_;
 };
 
 }  // namespace otslam::navigate

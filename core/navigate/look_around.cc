@@ -71,7 +71,11 @@ hal::Status LookFromHere(hal::Robot& robot, const Detector& detect, const MapVie
     if (hal::Status s = photograph(0.0); !s.ok()) return s;
     decide();
     result.log.push_back("straight ahead: " + stop.decision.why);
-    if (stop.decision.chosen() && stop.decision.chosen()->matched >= options.sure_matched)
+    // Alone it decides only when it explains every marker it saw: one it cannot place may be
+    // the sign of a changed room or of the wrong end of a symmetric one.
+    const Candidate* chosen = stop.decision.chosen();
+    if (chosen && chosen->matched >= options.sure_matched &&
+        chosen->matched == static_cast<int>(stop.decision.seen.size()))
       return hal::Status::Ok();
   }
   for (double pan : options.sweep_pans_rad) {

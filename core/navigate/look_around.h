@@ -31,7 +31,8 @@ struct MotionTables {
 
 struct LookOptions {
   std::vector<double> sweep_pans_rad;  // default: -90 ... 90 degrees in 30-degree steps
-  // One photo straight ahead decides alone when it is localised on at least this many markers.
+  // One photo straight ahead decides alone when it is localised on at least this many markers
+  // and explains all it saw.
   int sure_matched = 3;
   // Half turns in place when a sweep stays ambiguous, each two left turns of the duration the
   // turn table gives for 90 degrees.

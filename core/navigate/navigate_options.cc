@@ -93,7 +93,7 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
   if (auto f = config.Optional("follow")) {
     f->ExpectOnlyKeys({"advance", "constant_advance_s", "arrive_m", "heading_tolerance_deg",
                        "min_turn_s", "adapt_gains", "track_gate_m", "track_min_matched",
-                       "max_steps"});
+                       "max_steps", "range_clearance_m"});
     if (auto a = f->Optional("advance"))
       fo.advance = a->Choice({"constant", "variable"}) == "constant" ? AdvanceMode::kConstant
                                                                      : AdvanceMode::kVariable;
@@ -105,6 +105,7 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     fo.track_gate_m = f->PositiveNumberOr("track_gate_m", fo.track_gate_m);
     fo.track_min_matched = f->IntegerOr("track_min_matched", fo.track_min_matched);
     fo.max_steps = f->IntegerOr("max_steps", fo.max_steps);
+    if (auto c = f->Optional("range_clearance_m")) fo.range_clearance_m = c->Number(0.0, 1.0);
   }
   if (auto f = config.Optional("tables")) {
     f->ExpectOnlyKeys({"advance_m", "turn_deg"});

@@ -94,6 +94,17 @@ bool Hidden(const Layout& layout, const Eigen::Vector2d& eye, const Eigen::Vecto
   return false;
 }
 
+// What matching (or missing) one marker of `id` says: 1 + log2(N / n) for an ID that n of the
+// map's N markers carry. A sighting lands on some wall marker at many wrong poses, on the one
+// box marker of its ID at few: in a room symmetric but for its boxes, they decide. A map of one
+// ID weighs every marker 1 (the score counts markers).
+double IdWeight(int id, const std::vector<MapMarkerPose>& map_markers) {
+  const auto n = std::count_if(map_markers.begin(), map_markers.end(),
+                               [&](const MapMarkerPose& m) { return m.id == id; });
+  assert(n > 0);
+  return 1.0 + std::log2(static_cast<double>(map_markers.size()) / static_cast<double>(n));
+}
+
 // Seen markers matched one to one with map markers at `pose`, nearest pairs first.
 std::vector<std::pair<int, int>> Match(const geometry::Pose2& pose,
                                        const std::vector<SeenMarker>& seen,
@@ -222,10 +233,10 @@ Candidate FitPose(const geometry::Pose2& start, const std::vector<SeenMarker>& s
     c.matches.emplace_back(s, m);  // map indices until AddMisses turns them into keys
     sum += (FloorXY(map_markers[m].T_map_marker) - c.pose * FloorXY(seen[s].T_base_marker))
                .squaredNorm();
+    c.score += IdWeight(map_markers[m].id, map_markers);
   }
   c.matched = static_cast<int>(matches.size());
   c.residual_m = matches.empty() ? 0.0 : std::sqrt(sum / matches.size());
-  c.score = c.matched;
   return c;
 }
 
@@ -238,7 +249,11 @@ void AddMisses(Candidate& c, const std::vector<MapMarkerPose>& map_markers, cons
   }
   c.missed_keys = Missed(c.pose, matched, map_markers, layout, view, options);
   c.missed = static_cast<int>(c.missed_keys.size());
-  c.score = c.matched - options.miss_cost * c.missed;
+  for (const int key : c.missed_keys) {
+    const auto m = std::find_if(map_markers.begin(), map_markers.end(),
+                                [&](const MapMarkerPose& marker) { return marker.key == key; });
+    c.score -= options.miss_cost * IdWeight(m->id, map_markers);
+  }
 }
 
 bool SamePose(const geometry::Pose2& a, const geometry::Pose2& b,
@@ -285,8 +300,8 @@ Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
   // rival the best are dropped before their misses are counted.
   std::vector<Candidate> scored;
   double best_score = -1e9;
-  for (Candidate& c : result.candidates) {  // in decreasing number of matches
-    if (c.matched < options.min_matched || c.matched <= best_score - options.min_margin) break;
+  for (Candidate& c : result.candidates) {  // in decreasing score
+    if (c.matched < options.min_matched || c.score <= best_score - options.min_margin) continue;
     AddMisses(c, map_markers, layout, view, options);
     best_score = std::max(best_score, c.score);
     scored.push_back(std::move(c));

@@ -2,11 +2,12 @@
 // one sighting fits every wall marker of the map; what identifies the place is the
 // constellation: the IDs of the markers seen from one stop and their poses relative to the
 // robot. Every pairing of a seen marker with a map marker of its ID proposes a robot pose; each
-// proposal is scored by how many seen markers land on a map marker of their ID (position and
-// facing), refined by a rigid fit over those, and charged for map markers it says the camera
-// should have seen but did not. Proposals that agree are merged; the best is chosen only when
-// no rival explains the photos about as well (a symmetric room seen from its middle does not
-// say which end is which): then the answer is "ambiguous" and the robot must not move on it.
+// proposal is scored by the seen markers that land on a map marker of their ID (position and
+// facing; a rare ID weighs more), refined by a rigid fit over those, and charged for map
+// markers it says the camera should have seen but did not. Proposals that agree are merged; the
+// best is chosen only when no rival explains the photos about as well (a symmetric room seen from
+// its middle does not say which end is which): then the answer is "ambiguous" and the robot must
+// not move on it.
 #pragma once
 
 #include <string>
@@ -47,8 +48,9 @@ struct RelocaliseOptions {
   double same_pose_rad = 10.0 * M_PI / 180.0;
   // The chosen candidate must explain at least this many seen markers...
   int min_matched = 2;
-  // ... and beat every other candidate's score by this much (score = matched - miss_cost x
-  // missed); less is ambiguous.
+  // ... and beat every other candidate's score by this much (score = the matched markers'
+  // weights - miss_cost x the missed markers' weights; an ID carried by n of the map's N markers
+  // weighs 1 + log2(N / n)); less is ambiguous.
   double min_margin = 1.0;
   double miss_cost = 0.5;
   // A map marker counts as missed when the candidate pose puts it in a photo's view, not hidden
@@ -62,10 +64,10 @@ struct RelocaliseOptions {
 };
 
 struct Candidate {
-  geometry::Pose2 pose;  // the robot (base frame B) in the map frame M
-  int matched = 0;       // seen markers explained
-  int missed = 0;        // map markers that should have been seen and were not
-  double score = 0.0;
+  geometry::Pose2 pose;     // the robot (base frame B) in the map frame M
+  int matched = 0;          // seen markers explained
+  int missed = 0;           // map markers that should have been seen and were not
+  double score = 0.0;       // see RelocaliseOptions::min_margin
   double residual_m = 0.0;  // RMS floor distance between matched seen and map markers
   std::vector<std::pair<int, int>> matches;  // (index into seen, map marker key)
   std::vector<int> missed_keys;

@@ -86,6 +86,28 @@ TEST(Relocalise, TwoWallMarkersOfASymmetricRoomAreAmbiguous) {
   EXPECT_NE(r.why.find("ambiguous"), std::string::npos);
 }
 
+TEST(Relocalise, ABoxMarkerOutweighsAWallMarker) {
+  // A map made by exploring, lacking P3 (key 3) though it has its half-turn twin P8 (key 8).
+  // From the south-west corner facing east the robot sees P1, P2, P3 and the east box's ID 2.
+  // The truth explains P1, P2 and ID 2; the twin pose (1.65, 0.9, facing west) explains the
+  // three wall markers as P6, P7, P8. One box marker of its ID says more than one wall marker of
+  // the seven: the truth wins by a clear margin.
+  const std::vector<MapMarkerPose> arena = testing::ThesisArena();
+  std::vector<MapMarkerPose> map;
+  for (int key : {1, 2, 6, 7, 8, 10}) map.push_back(arena[key]);
+  const geometry::Pose2 truth{0.35, 0.30, 0.0};
+  std::vector<SeenMarker> seen;
+  for (int key : {1, 2, 3, 10}) {
+    const Eigen::Isometry3d T_base_marker = truth.ToIsometry3().inverse() * arena[key].T_map_marker;
+    seen.push_back({arena[key].id, 1, 0.0, T_base_marker.translation().norm(), T_base_marker});
+  }
+  const Relocalisation r = Relocalise(seen, map, LayoutFromMarkers(map, LayoutOptions{}),
+                                      View({0.0}), RelocaliseOptions{});
+  ASSERT_EQ(r.verdict, Relocalisation::Verdict::kLocalised) << r.why;
+  EXPECT_TRUE(Near(r.chosen()->pose, truth)) << r.why;
+  EXPECT_EQ(r.chosen()->matched, 3);
+}
+
 TEST(Relocalise, OneWallMarkerIsNoMatch) {
   const std::vector<MapMarkerPose> arena = testing::ThesisArena();
   const geometry::Pose2 truth{1.0, 0.45, -M_PI / 2};

@@ -13,10 +13,11 @@ const char* AdvanceModeName(AdvanceMode mode) {
 
 bool FollowOptions::IsValid(std::string* error) const {
   if (!(constant_advance_s > 0.0) || !(arrive_m > 0.0) || !(heading_tolerance_rad > 0.0) ||
-      !(min_turn_s > 0.0) || !(track_gate_m > 0.0) || track_min_matched < 1 || max_steps < 1) {
+      !(min_turn_s > 0.0) || !(track_gate_m > 0.0) || track_min_matched < 1 || max_steps < 1 ||
+      !(range_clearance_m >= 0.0)) {
     *error =
         "follow: constant_advance_s, arrive_m, heading_tolerance, min_turn_s and track_gate_m "
-        "positive; track_min_matched and max_steps at least 1";
+        "positive; track_min_matched and max_steps at least 1; range_clearance_m not negative";
     return false;
   }
   return plan.IsValid(error) && look.IsValid(error);
@@ -70,6 +71,27 @@ bool RouteFollower::Move(hal::Motion motion, double seconds, FollowResult& resul
   }
   (motion == hal::Motion::kForward ? result.advances : result.turns) += 1;
   return true;
+}
+
+std::optional<double> RouteFollower::AdvanceTheRangeAllows(double seconds, FollowResult& result) {
+  const hal::Result<hal::RangeReading> range = robot_.range().Measure();
+  if (!range.ok()) {
+    result.why = "the ultrasonic failed: " + range.status().ToString();
+    return std::nullopt;
+  }
+  if (!range->distance_m) return seconds;  // nothing within the sensor's range
+  const explore::MotionTable& table = options_.look.tables.advance;
+  const double room = (*range->distance_m - options_.range_clearance_m) / advance_gain_;
+  if (table.AmountFor(seconds) <= room) return seconds;
+  const double shorter = table.LongestStepWithin(room);
+  if (table.AmountFor(shorter) <= room) return shorter;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "stopped: the ultrasonic sees an obstacle %.0f cm ahead, too close for the "
+                "shortest advance",
+                100 * *range->distance_m);
+  result.why = text;
+  return std::nullopt;
 }
 
 bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& step,
@@ -160,6 +182,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
   }
   size_t w = 0;
   bool failed = false;
+  bool replanned_here = planned;
   while (w < waypoints.size()) {
     const Eigen::Vector2d target = waypoints[w];
     const Eigen::Vector2d to = target - XY(pose);
@@ -186,8 +209,11 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
       const double angle = options_.look.tables.turn.AmountFor(step.seconds) * turn_gain_;
       step.predicted.yaw = geometry::WrapAngle(pose.yaw + (bearing > 0 ? angle : -angle));
     } else {
-      if (planned && !grid_->SegmentSafe(XY(pose), target)) {
-        // Drifted off the planned leg (or the map changed): a fresh plan from here.
+      if (planned && !replanned_here && !grid_->SegmentSafe(XY(pose), target)) {
+        // Drifted off the planned leg (or the map changed): a fresh plan from here. Once per
+        // stop: a plan from an unsafe cell leaves it by the nearest safe one, a leg that is
+        // unsafe where it starts.
+        replanned_here = true;
         ++result.replans;
         if (!Replan(pose, *goal, result, waypoints)) {
           failed = true;
@@ -197,9 +223,16 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
         continue;
       }
       step.motion = hal::Motion::kForward;
-      step.seconds = options_.advance == AdvanceMode::kVariable
-                         ? options_.look.tables.advance.LongestStepWithin(distance / advance_gain_)
-                         : options_.constant_advance_s;
+      const std::optional<double> seconds = AdvanceTheRangeAllows(
+          options_.advance == AdvanceMode::kVariable
+              ? options_.look.tables.advance.LongestStepWithin(distance / advance_gain_)
+              : options_.constant_advance_s,
+          result);
+      if (!seconds) {
+        failed = true;
+        break;
+      }
+      step.seconds = *seconds;
       const double ahead = options_.look.tables.advance.AmountFor(step.seconds) * advance_gain_;
       step.predicted.x += ahead * std::cos(pose.yaw);
       step.predicted.y += ahead * std::sin(pose.yaw);
@@ -208,6 +241,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
       failed = true;
       break;
     }
+    replanned_here = false;
     StopView stop;
     if (!Relocalise(step.predicted, step, result, stop)) {
       failed = true;
@@ -229,6 +263,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     result.trajectory.push_back(pose);
     result.steps.push_back(step);
     if (observer_ && observer_(stop) && planned) {
+      replanned_here = true;
       ++result.replans;
       if (!Replan(pose, *goal, result, waypoints)) {
         failed = true;

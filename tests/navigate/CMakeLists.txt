@@ -6,3 +6,5 @@ otslam_test(navigate_relocalise_render_test SOURCES relocalise_render_test.cc LI
 otslam_test(navigate_look_around_test SOURCES look_around_test.cc LINK otslam_sim LABELS heavy)
 otslam_test(navigate_motion_tables_test SOURCES motion_tables_test.cc LINK otslam_sim
             LABELS heavy)
+otslam_test(navigate_route_follower_test SOURCES route_follower_test.cc LINK otslam_sim
+            LABELS heavy)

@@ -275,7 +275,8 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
                       change.Describe().c_str());
           change_log.push_back(change.Describe());
         }
-        s.map.layout = navigate::LayoutFromMarkers(s.map.markers, m.options.layout);
+        s.map.layout =
+            navigate::LayoutFromMarkers(changes.ObstacleMarkers(s.map.markers), m.options.layout);
         grid = navigate::OccupancyGrid(s.map.layout, m.options.grid);
         const std::string file =
             std::string("map-") + name + "-v" + std::to_string(changes.changes().size()) + ".json";
