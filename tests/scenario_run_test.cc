@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/map/map_file.h"
 
@@ -24,9 +25,28 @@ using ::testing::HasSubstr;
 
 const fs::path kSource = OTSLAM_SOURCE_DIR;
 
+std::vector<fs::path>& ScratchFolders() {
+  static std::vector<fs::path> folders;
+  return folders;
+}
+
+// The runs' output folders are kept for a look when a test fails, removed when all passed.
+class RemoveScratchFoldersWhenPassed : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    for (const fs::path& folder : ScratchFolders()) fs::remove_all(folder);
+  }
+};
+::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratchFoldersWhenPassed);
+
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("otslam_scenario_test_" + name);
+  // One folder per process: other checkouts on the machine may run the same test at once.
+  const fs::path dir =
+      fs::temp_directory_path() / ("otslam_scenario_test_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
+  ScratchFolders().push_back(dir);
   return dir;
 }
 
