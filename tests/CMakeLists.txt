@@ -36,6 +36,13 @@ if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   target_compile_definitions(scenario_run_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
   add_dependencies(scenario_run_test otslam)
 
+  # A whole exploration through robotd and the remote backend against the in-process run.
+  otslam_test(remote_exploration_test SOURCES remote_exploration_test.cc LINK otslam_core
+              LABELS scenario TIMEOUT 900)
+  target_compile_definitions(remote_exploration_test
+                             PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+  add_dependencies(remote_exploration_test otslam)
+
   # The fault scenarios (scenarios/faults/), one short run each.
   otslam_test(fault_scenarios_test SOURCES fault_scenarios_test.cc LINK otslam_core LABELS heavy
               TIMEOUT 600)

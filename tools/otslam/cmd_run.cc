@@ -17,6 +17,11 @@ void AddRunCommand(CLI::App& app, Context& context) {
   sub->add_option("--seed", request->seed, "Override the scenario's seed");
   sub->add_option("--backend", request->backend, "Robot backend (see 'otslam backends')")
       ->capture_default_str();
+  sub->add_option("--robot", request->robot_host, "remote: the host robotd runs on (127.0.0.1)");
+  sub->add_option("--control-port", request->control_port, "remote: robotd's control port (2001)")
+      ->check(CLI::Range(1, 65535));
+  sub->add_option("--vision-port", request->vision_port, "remote: robotd's vision port (2002)")
+      ->check(CLI::Range(1, 65535));
   sub->add_flag("--resume", request->resume,
                 "Go on from the folder's map.json (the robot starts again from its start pose)");
   sub->add_flag("!--no-progress", request->progress, "No progress bar");

@@ -358,11 +358,8 @@ int RunNavigationScenario(const RunRequest& request, const mission::Scenario& sc
                           const hal::BackendRegistry& backends) {
   const fs::path out = request.out.empty() ? fs::path("out") / scenario.name : request.out;
   fs::create_directories(out);
-  hal::BackendOptions backend_options;
-  backend_options.config = request.scenario;
-  if (request.seed) backend_options.settings["seed"] = std::to_string(*request.seed);
   hal::Result<std::unique_ptr<hal::Robot> > opened =
-      backends.Open(request.backend, backend_options);
+      backends.Open(request.backend, BackendOptionsOf(request));
   if (!opened.ok()) {
     std::fprintf(stderr, "otslam: run: %s\n", opened.status().ToString().c_str());
     return kExitBadInput;

@@ -169,6 +169,16 @@ std::optional<Eigen::Isometry3d> WorldFromMap(const GroundTruth& truth,
 
 }  // namespace
 
+hal::BackendOptions BackendOptionsOf(const RunRequest& request) {
+  hal::BackendOptions options;
+  options.config = request.scenario;
+  if (request.seed) options.settings["seed"] = std::to_string(*request.seed);
+  if (!request.robot_host.empty()) options.settings["host"] = request.robot_host;
+  if (request.control_port) options.settings["control_port"] = std::to_string(request.control_port);
+  if (request.vision_port) options.settings["vision_port"] = std::to_string(request.vision_port);
+  return options;
+}
+
 int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends) {
   const Clock::time_point wall_start = Clock::now();
   const mission::Scenario scenario = mission::LoadScenario(request.scenario);
@@ -178,10 +188,8 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const camera::CameraModel camera =
       scenario.camera ? camera::LoadCameraModel(*scenario.camera) : camera::ThesisCamera();
 
-  hal::BackendOptions backend_options;
-  backend_options.config = request.scenario;
-  if (request.seed) backend_options.settings["seed"] = std::to_string(*request.seed);
-  hal::Result<std::unique_ptr<hal::Robot>> opened = backends.Open(request.backend, backend_options);
+  hal::Result<std::unique_ptr<hal::Robot>> opened =
+      backends.Open(request.backend, BackendOptionsOf(request));
   if (!opened.ok()) {
     std::fprintf(stderr, "otslam: run: %s\n", opened.status().ToString().c_str());
     return kExitBadInput;

@@ -18,9 +18,15 @@ struct RunRequest {
   std::filesystem::path out;  // empty: out/<scenario name>
   std::optional<long long> seed;
   std::string backend = "sim";
+  // The remote backend's robotd: host and ports (0: the protocol's 2001 and 2002).
+  std::string robot_host;
+  int control_port = 0, vision_port = 0;
   bool resume = false;   // go on from DIR/map.json
   bool progress = true;  // a progress bar when stderr is a terminal
 };
+
+// The backend's options from the request: the scenario as its file, the seed, robotd's address.
+hal::BackendOptions BackendOptionsOf(const RunRequest& request);
 
 // Returns the exit code: kExitOk when the expectations hold, kExitFailed when not. Bad input
 // throws io::InputError (the CLI turns it into kExitBadInput).
