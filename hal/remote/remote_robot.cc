@@ -121,12 +121,14 @@ hal::Status RemoteRobot::Simple(const std::string& line, hal::Duration extra) {
 }
 
 hal::Timestamp RemoteRobot::Now() const {
-  // Clock::Now() cannot fail; a robot that does not answer reads as the start of time, and the
-  // next call that can fail reports the lost connection.
+  // Clock::Now() cannot fail. A robot that does not answer keeps the last time it gave (time
+  // stands still, never runs back), and the next call that can fail reports the lost
+  // connection.
   auto reply = Request(control_, "time");
-  if (!reply.ok()) return hal::Timestamp::zero();
+  if (!reply.ok()) return last_time_;
   auto time = SecondsField(*reply, "time");
-  return time.ok() ? *time : hal::Timestamp::zero();
+  if (time.ok()) last_time_ = *time;
+  return last_time_;
 }
 
 hal::Status RemoteRobot::WaitUntil(hal::Timestamp t) {

@@ -61,9 +61,10 @@ class RemoteRobot : public hal::Robot,
                              hal::Duration extra = hal::Duration::zero()) const;
   hal::Status Simple(const std::string& line, hal::Duration extra = hal::Duration::zero());
 
-  // Mutable: Clock::Now() is const but asks the robot.
+  // Mutable: Clock::Now() is const but asks the robot (and keeps its last answer).
   mutable Connection control_;
   mutable Connection vision_;
+  mutable hal::Timestamp last_time_ = hal::Timestamp::zero();
   RemoteOptions options_;
   std::string remote_backend_;
   hal::PanRange range_;

@@ -106,6 +106,19 @@ TEST(RemoteRobot, EveryHalCallReachesTheRobot) {
   EXPECT_NE(refused.message().find("within 0..10.000 s"), std::string::npos) << refused.message();
 }
 
+TEST(RemoteRobot, ALostRobotsClockStandsStillAndTheNextCallFails) {
+  auto robotd = std::make_unique<Robotd>();
+  auto connected = RemoteRobot::Connect(robotd->Client());
+  ASSERT_TRUE(connected.ok()) << connected.status().ToString();
+  hal::Robot& remote = **connected;
+  ASSERT_TRUE(remote.clock().WaitFor(2s).ok());
+  const hal::Timestamp last = remote.clock().Now();
+  EXPECT_GE(last, hal::Timestamp(2s));
+  robotd.reset();                         // robotd gone
+  EXPECT_EQ(remote.clock().Now(), last);  // not back to zero
+  EXPECT_FALSE(remote.drive().Run(hal::Motion::kForward, 100ms).ok());
+}
+
 TEST(RemoteRobot, PhotosArriveBitForBit) {
   Robotd robotd;
   auto remote = RemoteRobot::Connect(robotd.Client());
