@@ -183,6 +183,12 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
   size_t w = 0;
   bool failed = false;
   bool replanned_here = planned;
+  const auto replan = [&] {  // from the pose of this stop, once
+    replanned_here = true;
+    ++result.replans;
+    w = 0;
+    return Replan(pose, *goal, result, waypoints);
+  };
   while (w < waypoints.size()) {
     const Eigen::Vector2d target = waypoints[w];
     const Eigen::Vector2d to = target - XY(pose);
@@ -213,13 +219,10 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
         // Drifted off the planned leg (or the map changed): a fresh plan from here. Once per
         // stop: a plan from an unsafe cell leaves it by the nearest safe one, a leg that is
         // unsafe where it starts.
-        replanned_here = true;
-        ++result.replans;
-        if (!Replan(pose, *goal, result, waypoints)) {
+        if (!replan()) {
           failed = true;
           break;
         }
-        w = 0;
         continue;
       }
       step.motion = hal::Motion::kForward;
@@ -262,14 +265,9 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     step.robot_time_s = hal::ToSeconds(robot_.clock().Now());
     result.trajectory.push_back(pose);
     result.steps.push_back(step);
-    if (observer_ && observer_(stop) && planned) {
-      replanned_here = true;
-      ++result.replans;
-      if (!Replan(pose, *goal, result, waypoints)) {
-        failed = true;
-        break;
-      }
-      w = 0;
+    if (observer_ && observer_(stop) && planned && !replan()) {
+      failed = true;
+      break;
     }
   }
   result.final_pose = pose;
