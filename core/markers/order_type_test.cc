@@ -105,8 +105,10 @@ Eigen::Matrix3d RandomHomography(std::mt19937& rng, bool mirror) {
   Eigen::Matrix2d shear;
   shear << 1.0 + 0.4 * unit(rng), 0.3 * unit(rng), 0.0, 1.0;
   Eigen::Matrix3d affine = Eigen::Matrix3d::Identity();
-  affine.topLeftCorner<2, 2>() =
-      Eigen::Rotation2Dd(M_PI * unit(rng)).toRotationMatrix() * (1.0 + 0.5 * unit(rng)) * shear;
+  // Two statements: the operands of one * may be drawn in either order (arm64 and x86 differ).
+  const double angle = M_PI * unit(rng);
+  const double scale = 1.0 + 0.5 * unit(rng);
+  affine.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(angle).toRotationMatrix() * scale * shear;
   affine(0, 2) = 500 * unit(rng);
   affine(1, 2) = 500 * unit(rng);
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();

@@ -96,12 +96,17 @@ std::vector<double> PoseTranslationErrors(const camera::CameraModel& camera, dou
   for (int i = 0; i < count; ++i) {
     // Anywhere the marker (and its quiet zone) fits in the picture at that distance.
     const double margin = 0.12 * camera.fx / distance_m + 4;
-    const Eigen::Vector2d pixel(margin + (camera.width - 2 * margin) * unit(rng),
-                                margin + (camera.height - 2 * margin) * unit(rng));
+    // One named draw per statement: argument evaluation order is unspecified (arm64 and x86-64
+    // differ), and the scenes must be the same on both.
+    const double u = margin + (camera.width - 2 * margin) * unit(rng);
+    const double v = margin + (camera.height - 2 * margin) * unit(rng);
+    const double roll = 2 * M_PI * unit(rng);
+    const double tilt = kMaxTilt * unit(rng);
+    const double tilt_axis = 2 * M_PI * unit(rng);
     const int id = 1 + i % 4;
-    const PlacedMarker placed{id, Art(id), 0.1,
-                              MarkerPoseOnRay(camera, pixel, distance_m, 2 * M_PI * unit(rng),
-                                              kMaxTilt * unit(rng), 2 * M_PI * unit(rng))};
+    const PlacedMarker placed{
+        id, Art(id), 0.1,
+        MarkerPoseOnRay(camera, Eigen::Vector2d(u, v), distance_m, roll, tilt, tilt_axis)};
     SceneOptions options;
     options.noise_sigma = 2.0;
     options.seed = seed * 131 + i;

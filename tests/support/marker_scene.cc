@@ -64,7 +64,13 @@ cv::Mat RenderBackground(cv::Size size, int clutter, std::mt19937& rng) {
   cv::Mat out;
   base.convertTo(out, CV_8U);
   auto grey = [&] { return cv::Scalar(255 * unit(rng)); };
-  auto point = [&] { return cv::Point2d(size.width * unit(rng), size.height * unit(rng)); };
+  // Every draw is a named statement of its own: the order of evaluation of function arguments
+  // is unspecified, and arm64 and x86-64 compilers do pick different orders (different scenes).
+  auto point = [&] {
+    const double x = size.width * unit(rng);
+    const double y = size.height * unit(rng);
+    return cv::Point2d(x, y);
+  };
   for (int i = 0; i < clutter; ++i) {
     const cv::Point2d c = point();
     const double r = 5 + 55 * unit(rng);
@@ -72,7 +78,8 @@ cv::Mat RenderBackground(cv::Size size, int clutter, std::mt19937& rng) {
     switch (static_cast<int>(7 * unit(rng))) {
       case 0: {  // filled rotated rectangle
         cv::Point2f v[4];
-        cv::RotatedRect(c, cv::Size2f(r * 2, r * (0.3 + unit(rng))), angle).points(v);
+        const double aspect = 0.3 + unit(rng);
+        cv::RotatedRect(c, cv::Size2f(r * 2, r * aspect), angle).points(v);
         std::vector<cv::Point> poly(v, v + 4);
         cv::fillConvexPoly(out, poly, grey(), cv::LINE_AA);
         break;
@@ -80,9 +87,12 @@ cv::Mat RenderBackground(cv::Size size, int clutter, std::mt19937& rng) {
       case 1:
         cv::circle(out, c, static_cast<int>(r), grey(), cv::FILLED, cv::LINE_AA);
         break;
-      case 2:
-        cv::line(out, c, point(), grey(), 1 + static_cast<int>(6 * unit(rng)), cv::LINE_AA);
-        break;
+      case 2: {
+        const cv::Point2d end = point();
+        const cv::Scalar colour = grey();
+        const int thickness = 1 + static_cast<int>(6 * unit(rng));
+        cv::line(out, c, end, colour, thickness, cv::LINE_AA);
+      } break;
       case 3:    // dark square with a round hole
       case 4: {  // dark square with a triangle away from its centre
         cv::Point2f v[4];
@@ -101,12 +111,16 @@ cv::Mat RenderBackground(cv::Size size, int clutter, std::mt19937& rng) {
         }
         break;
       }
-      case 5:
-        cv::putText(out, "otslam 42", c, cv::FONT_HERSHEY_SIMPLEX, 0.3 + r / 40, grey(),
-                    1 + static_cast<int>(3 * unit(rng)), cv::LINE_AA);
-        break;
+      case 5: {
+        const cv::Scalar colour = grey();
+        const int thickness = 1 + static_cast<int>(3 * unit(rng));
+        cv::putText(out, "otslam 42", c, cv::FONT_HERSHEY_SIMPLEX, 0.3 + r / 40, colour, thickness,
+                    cv::LINE_AA);
+      } break;
       default: {  // random triangle
-        std::vector<cv::Point> tri = {point(), c, c + cv::Point2d(r, r * unit(rng))};
+        const cv::Point2d corner = point();
+        const double rise = r * unit(rng);
+        std::vector<cv::Point> tri = {corner, c, c + cv::Point2d(r, rise)};
         cv::fillConvexPoly(out, tri, grey(), cv::LINE_AA);
         break;
       }
@@ -288,12 +302,16 @@ std::vector<Eigen::Isometry3d> RandomLayout(const camera::CameraModel& camera, i
   for (int attempt = 0; attempt < 400 * count && static_cast<int>(out.size()) < count; ++attempt) {
     const double side_px = range.min_side_px + (range.max_side_px - range.min_side_px) * unit(rng);
     const double distance = camera.fx * side_m / side_px;
-    const Eigen::Vector2d pixel(camera.width * unit(rng), camera.height * unit(rng));
+    const double u = camera.width * unit(rng);
+    const double v = camera.height * unit(rng);
+    const double roll = 2 * M_PI * unit(rng);
+    const double tilt = range.max_tilt_rad * unit(rng);
+    const double tilt_axis = 2 * M_PI * unit(rng);
     PlacedMarker m;
     m.art = art;
     m.side_m = side_m;
-    m.T_camera_marker = MarkerPoseOnRay(camera, pixel, distance, 2 * M_PI * unit(rng),
-                                        range.max_tilt_rad * unit(rng), 2 * M_PI * unit(rng));
+    m.T_camera_marker =
+        MarkerPoseOnRay(camera, Eigen::Vector2d(u, v), distance, roll, tilt, tilt_axis);
     if (!ProjectedOutline(camera, m, &outline)) continue;
     const cv::Rect box = Bounds(outline);
     if ((box & image) != box) continue;
