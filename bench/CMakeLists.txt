@@ -16,10 +16,11 @@ target_link_libraries(detector_bench PRIVATE otslam_test_support opencv_aruco op
                       PkgConfig::APRILTAG)
 otslam_warnings(detector_bench)
 
-# Simulator: rendering.
+# Simulator: rendering (Google Benchmark).
+find_package(benchmark REQUIRED)
 if(TARGET otslam_sim)
   add_executable(render_bench render_bench.cc)
-  target_link_libraries(render_bench PRIVATE otslam_sim)
+  target_link_libraries(render_bench PRIVATE otslam_sim benchmark::benchmark)
   target_compile_definitions(render_bench PRIVATE OTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   otslam_warnings(render_bench)
 endif()

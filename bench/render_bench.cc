@@ -1,72 +1,108 @@
-// Milliseconds per rendered photo: the robot camera's 640x480 view of the thesis arena with the
-// thesis lens's distortion, supersampling, blur, vignetting and noise (the defaults), from
-// poses all around the arena. Prints the median and 90th percentile per configuration and the
-// one-off set-up (texture baking, distortion maps). Not a test: run it by hand, on one core:
-//     LP_NUM_THREADS=0 taskset -c 0 build/release/bench/render_bench [photos]
-#include <algorithm>
-#include <chrono>
+// CPU time per rendered photo: the robot camera's 640x480 view of the thesis arena with the
+// thesis lens's distortion, blur, vignetting and noise (the defaults), from poses all around the
+// arena, per renderer configuration; the post-processing stages alone; and the one-off set-up
+// (OSMesa context, marker textures, the first photo's texture baking, shader compilation and
+// distortion maps). Process CPU time, so llvmpipe's threads are counted if it has any; run it on
+// one core with llvmpipe in the calling thread, as the README's figures were:
+//     LP_NUM_THREADS=0 taskset -c 0 build/release/bench/render_bench
+#include <benchmark/benchmark.h>
+
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
-#include <vector>
 
 #include "sim/camera_mount.h"
+#include "sim/camera_warp.h"
 #include "sim/renderer.h"
+#include "sim/sensor_effects.h"
 #include "sim/world_loader.h"
 
+namespace otslam::sim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+const World& Arena() {
+  static const World world =
+      LoadWorld(std::filesystem::path(OTSLAM_SOURCE_DIR) / "worlds/thesis-arena.yaml");
+  return world;
+}
 
-double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
-
-void Run(const char* label, const otslam::sim::World& world,
-         const otslam::sim::RendererOptions& options, int photos) {
-  const auto start = Clock::now();
-  otslam::sim::Renderer renderer(world, options);
-  const auto baked = Clock::now();
-  const otslam::camera::CameraModel camera = otslam::camera::ThesisCamera();
-  otslam::sim::CameraMountModel mount;
+// The k-th of `n` robot camera poses around an ellipse inside the walls, looking ahead and a
+// little outward.
+Eigen::Isometry3d Pose(int k, int n) {
+  CameraMountModel mount;
   mount.height_m = 0.13;
   mount.forward_m = 0.06;
-  std::mt19937_64 rng(1);
-  std::vector<double> ms;
-  double first_ms = 0.0;
-  for (int i = 0; i <= photos; ++i) {
-    // Around an ellipse inside the walls, looking ahead and a little outward.
-    const double a = 2.0 * std::numbers::pi * i / photos;
-    const otslam::geometry::Pose2 pose{1.0 + 0.7 * std::cos(a), 0.6 + 0.35 * std::sin(a),
-                                       a + std::numbers::pi / 2 - 0.3};
-    const auto t0 = Clock::now();
-    const cv::Mat photo =
-        renderer.RenderCamera(otslam::sim::CameraPoseInWorld(pose, 0.0, mount), camera, rng);
-    const double t = Ms(Clock::now() - t0);
-    if (i == 0) {
-      first_ms = t;  // includes the distortion maps for this camera
-    } else {
-      ms.push_back(t);
-    }
-    if (photo.empty()) std::abort();
-  }
-  std::sort(ms.begin(), ms.end());
-  std::printf("%-34s median %6.2f ms   p90 %6.2f ms   set-up %6.0f ms + first photo %5.0f ms\n",
-              label, ms[ms.size() / 2], ms[ms.size() * 9 / 10], Ms(baked - start), first_ms);
+  const double a = 2.0 * std::numbers::pi * (k % n) / n;
+  const geometry::Pose2 base{1.0 + 0.7 * std::cos(a), 0.6 + 0.35 * std::sin(a),
+                             a + std::numbers::pi / 2 - 0.3};
+  return CameraPoseInWorld(base, 0.0, mount);
 }
+
+enum Config { kDefault, kOneSample, kOneSampleMultisample4, kColour };
+
+RendererOptions Options(int config) {
+  RendererOptions options = DefaultRendererOptions();
+  if (config == kOneSample || config == kOneSampleMultisample4) options.supersampling = 1;
+  if (config == kOneSampleMultisample4) options.multisamples = 4;
+  if (config == kColour) options.colour = true;
+  return options;
+}
+
+void BM_Photo(benchmark::State& state) {
+  Renderer renderer(Arena(), Options(static_cast<int>(state.range(0))));
+  const camera::CameraModel camera = camera::ThesisCamera();
+  std::mt19937_64 rng(1);
+  constexpr int kPoses = 60;
+  // Once around first: every surface baked, every shader compiled, the maps made.
+  for (int k = 0; k < kPoses; ++k) renderer.RenderCamera(Pose(k, kPoses), camera, rng);
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(renderer.RenderCamera(Pose(k++, kPoses), camera, rng).data);
+  }
+}
+BENCHMARK(BM_Photo)
+    // 0 default (grey, 2x2 supersampling), 1 one sample per pixel, 2 one sample and MSAA 4,
+    // 3 colour (2x2)
+    ->ArgName("config")
+    ->DenseRange(kDefault, kColour)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_DistortionRemap(benchmark::State& state) {
+  const CameraWarp warp = MakeCameraWarp(camera::ThesisCamera());
+  const cv::Mat pinhole(warp.pinhole.height, warp.pinhole.width, CV_8UC1, cv::Scalar(128));
+  for (auto _ : state) benchmark::DoNotOptimize(warp.Apply(pinhole, cv::Scalar(90)).data);
+}
+BENCHMARK(BM_DistortionRemap)->Unit(benchmark::kMillisecond);
+
+void BM_SensorEffects(benchmark::State& state) {
+  const SensorEffects effects(DefaultRendererOptions(), 640, 480);
+  const cv::Mat photo(480, 640, CV_8UC1, cv::Scalar(128));
+  std::mt19937_64 rng(1);
+  cv::Mat image;
+  for (auto _ : state) {
+    photo.copyTo(image);
+    effects.Apply(image, rng);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_SensorEffects)->Unit(benchmark::kMillisecond);
+
+// A fresh renderer and its first photo; the first iteration also pays for what the process
+// keeps (the marker bitmaps, llvmpipe's start).
+void BM_SetUpAndFirstPhoto(benchmark::State& state) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  for (auto _ : state) {
+    Renderer renderer(Arena(), DefaultRendererOptions());
+    std::mt19937_64 rng(1);
+    benchmark::DoNotOptimize(renderer.RenderCamera(Pose(0, 1), camera, rng).data);
+  }
+}
+BENCHMARK(BM_SetUpAndFirstPhoto)
+    ->Iterations(5)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
+}  // namespace otslam::sim
 
-int main(int argc, char** argv) {
-  const int photos = argc > 1 ? std::max(10, std::atoi(argv[1])) : 200;
-  const otslam::sim::World world =
-      otslam::sim::LoadWorld(std::filesystem::path(OTSLAM_SOURCE_DIR) / "worlds/thesis-arena.yaml");
-  std::printf("%d photos 640x480 of %s, thesis camera (K and d)\n", photos, world.name.c_str());
-  otslam::sim::RendererOptions options = otslam::sim::DefaultRendererOptions();
-  Run("default (grey, 2x2 samples, effects)", world, options, photos);
-  options.supersampling = 1;
-  Run("1 sample per pixel", world, options, photos);
-  options = otslam::sim::DefaultRendererOptions();
-  options.colour = true;
-  Run("colour (BGR), 2x2 samples", world, options, photos);
-  return 0;
-}
+BENCHMARK_MAIN();

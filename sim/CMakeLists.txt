@@ -17,6 +17,9 @@ otslam_warnings(otslam_sim)
 target_sources(otslam_sim PRIVATE world_loader.cc lighting.cc procedural_texture.cc camera_mount.cc
                                   camera_warp.cc sensor_effects.cc gl_scene.cc top_down.cc
                                   renderer.cc)
+# The procedural textures run once per texel (a million for the thesis arena): optimised in
+# every configuration, or a debug build's first photo takes over a second.
+set_source_files_properties(procedural_texture.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc LINK otslam_sim)
 
@@ -30,6 +33,9 @@ target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_ro
                ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
             sim_config_test.cc motion_tables_test.cc sim_camera_test.cc LINK otslam_sim)
+# The overhead camera's tables against the true poses of the same runs: 36 photos, the detector.
+otslam_test(sim_characterization_test SOURCES camera_characterization_test.cc LINK otslam_sim
+            LABELS heavy)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)
 

@@ -6,8 +6,10 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -26,15 +28,6 @@ OSMesaContext AsContext(void* p) { return static_cast<OSMesaContext>(p); }
 double Luminance(const Eigen::Vector3d& rgb) {
   return 0.299 * rgb.x() + 0.587 * rgb.y() + 0.114 * rgb.z();
 }
-
-// A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
-// with its pattern coordinates starting at (a0, b0) metres.
-struct Patch {
-  Eigen::Vector3d origin, axis_a, axis_b, normal;
-  double a0 = 0.0, b0 = 0.0;
-  const SurfaceTexture* texture;
-  std::uint64_t seed;
-};
 
 // Ear clipping for a simple counter-clockwise polygon (the floor of an L-shaped room).
 std::vector<std::array<int, 3>> Triangulate(const std::vector<Eigen::Vector2d>& polygon) {
@@ -128,6 +121,35 @@ void GlScene::MakeCurrent(int width, int height) {
   }
 }
 
+void GlScene::BindMultisampleTarget(int width, int height) {
+  if (width != msaa_width_ || height != msaa_height_) {
+    if (msaa_framebuffer_) {
+      glDeleteFramebuffers(1, &msaa_framebuffer_);
+      glDeleteRenderbuffers(1, &msaa_colour_);
+      glDeleteRenderbuffers(1, &msaa_depth_);
+    }
+    glGenFramebuffers(1, &msaa_framebuffer_);
+    glGenRenderbuffers(1, &msaa_colour_);
+    glGenRenderbuffers(1, &msaa_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options_.multisamples, GL_RGBA8, width,
+                                     height);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options_.multisamples, GL_DEPTH_COMPONENT24,
+                                     width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("OSMesa: no multisampled framebuffer with " +
+                               std::to_string(options_.multisamples) + " samples");
+    }
+    msaa_width_ = width;
+    msaa_height_ = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer_);
+}
+
 Eigen::Vector3d GlScene::SensorAlbedo(const Eigen::Vector3d& albedo_rgb) const {
   return options_.colour ? albedo_rgb : Eigen::Vector3d::Constant(Luminance(albedo_rgb));
 }
@@ -139,14 +161,19 @@ Eigen::Vector3d GlScene::Shade(const Eigen::Vector3d& albedo_rgb, const Eigen::V
 
 namespace {
 
-// Uploads an 8-bit RGB image as a mipmapped (trilinear) texture, anisotropically filtered up to
-// `anisotropy` samples (1: off).
-unsigned UploadTexture(const cv::Mat& rgb, float anisotropy) {
-  GLuint id = 0;
-  glGenTextures(1, &id);
+// Fills texture `id` with an 8-bit grey (luminance: a third of RGB's texels to filter) or RGB
+// image, mipmapped (trilinear) and anisotropically filtered up to `anisotropy` samples (1: off).
+void UploadTexture(unsigned id, const cv::Mat& image, float anisotropy) {
+  assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
+  assert(image.isContinuous());
   glBindTexture(GL_TEXTURE_2D, id);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-               rgb.data);
+  if (image.channels() == 1) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, image.cols, image.rows, 0, GL_LUMINANCE,
+                 GL_UNSIGNED_BYTE, image.data);
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 image.data);
+  }
   glGenerateMipmap(GL_TEXTURE_2D);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -155,49 +182,102 @@ unsigned UploadTexture(const cv::Mat& rgb, float anisotropy) {
   if (anisotropy > 1.0f) {
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
   }
+}
+
+unsigned NewTexture() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
   return id;
+}
+
+// The printed marker's albedo (ink and paper), grey. Kept for the process: the bitmap is drawn
+// at 16x and area-averaged, tens of milliseconds per ID, and every renderer wants the same ones.
+cv::Mat MarkerAlbedo(int id, int square, int quiet) {
+  static std::mutex mutex;
+  static std::map<std::tuple<int, int, int>, cv::Mat> done;
+  const std::lock_guard<std::mutex> lock(mutex);
+  cv::Mat& albedo = done[std::make_tuple(id, square, quiet)];
+  if (albedo.empty()) {
+    markers::RenderMarkerBitmap(id, square, quiet)
+        .convertTo(albedo, CV_8U, kPaperAlbedo - kInkAlbedo, 255.0 * kInkAlbedo);
+  }
+  return albedo;
 }
 
 }  // namespace
 
-void GlScene::BuildStaticScene() {
-  // Textured patches: pattern times light, baked once per texel.
-  auto bake = [&](const Patch& patch) {
-    const double la = patch.axis_a.norm(), lb = patch.axis_b.norm();
-    const int na = std::clamp(static_cast<int>(std::ceil(la / options_.texel_m)), 2, 4096);
-    const int nb = std::clamp(static_cast<int>(std::ceil(lb / options_.texel_m)), 2, 4096);
-    // Light varies slowly: evaluate it every kLightStep texels and interpolate.
-    constexpr int kLightStep = 8;
-    const int ga = na / kLightStep + 2, gb = nb / kLightStep + 2;
-    cv::Mat light(gb, ga, CV_64F);
-    for (int j = 0; j < gb; ++j) {
-      for (int i = 0; i < ga; ++i) {
-        const Eigen::Vector3d point = patch.origin + (i * kLightStep + 0.5) / na * patch.axis_a +
-                                      (j * kLightStep + 0.5) / nb * patch.axis_b;
-        light.at<double>(j, i) =
-            options_.exposure * Irradiance(world_.lighting, point, patch.normal) * 255.0;
+cv::Mat GlScene::Bake(const Patch& patch) const {
+  // Pattern times light, per texel.
+  const double la = patch.axis_a.norm(), lb = patch.axis_b.norm();
+  const int na = std::clamp(static_cast<int>(std::ceil(la / options_.texel_m)), 2, 4096);
+  const int nb = std::clamp(static_cast<int>(std::ceil(lb / options_.texel_m)), 2, 4096);
+  // Light varies slowly: evaluate it every kLightStep texels and interpolate.
+  constexpr int kLightStep = 8;
+  const int ga = na / kLightStep + 2, gb = nb / kLightStep + 2;
+  cv::Mat light(gb, ga, CV_64F);
+  for (int j = 0; j < gb; ++j) {
+    for (int i = 0; i < ga; ++i) {
+      const Eigen::Vector3d point = patch.origin + (i * kLightStep + 0.5) / na * patch.axis_a +
+                                    (j * kLightStep + 0.5) / nb * patch.axis_b;
+      light.at<double>(j, i) =
+          options_.exposure * Irradiance(world_.lighting, point, patch.normal) * 255.0;
+    }
+  }
+  cv::Mat texels(nb, na, options_.colour ? CV_8UC3 : CV_8UC1);
+  for (int j = 0; j < nb; ++j) {
+    const int gj = j / kLightStep;
+    const double fj = static_cast<double>(j % kLightStep) / kLightStep;
+    std::uint8_t* row = texels.ptr<std::uint8_t>(j);
+    for (int i = 0; i < na; ++i) {
+      const int gi = i / kLightStep;
+      const double fi = static_cast<double>(i % kLightStep) / kLightStep;
+      const double e =
+          (1 - fj) * ((1 - fi) * light.at<double>(gj, gi) + fi * light.at<double>(gj, gi + 1)) +
+          fj * ((1 - fi) * light.at<double>(gj + 1, gi) + fi * light.at<double>(gj + 1, gi + 1));
+      const Eigen::Vector2d ab(patch.a0 + (i + 0.5) / na * la, patch.b0 + (j + 0.5) / nb * lb);
+      const Eigen::Vector3d albedo = Albedo(*patch.texture, patch.seed, ab);
+      if (options_.colour) {
+        for (int c = 0; c < 3; ++c) row[3 * i + c] = cv::saturate_cast<std::uint8_t>(e * albedo[c]);
+      } else {
+        row[i] = cv::saturate_cast<std::uint8_t>(e * Luminance(albedo));
       }
     }
-    cv::Mat texels(nb, na, CV_8UC3);
-    for (int j = 0; j < nb; ++j) {
-      const int gj = j / kLightStep;
-      const double fj = static_cast<double>(j % kLightStep) / kLightStep;
-      for (int i = 0; i < na; ++i) {
-        const int gi = i / kLightStep;
-        const double fi = static_cast<double>(i % kLightStep) / kLightStep;
-        const double e =
-            (1 - fj) * ((1 - fi) * light.at<double>(gj, gi) + fi * light.at<double>(gj, gi + 1)) +
-            fj * ((1 - fi) * light.at<double>(gj + 1, gi) + fi * light.at<double>(gj + 1, gi + 1));
-        const Eigen::Vector2d ab(patch.a0 + (i + 0.5) / na * la, patch.b0 + (j + 0.5) / nb * lb);
-        const Eigen::Vector3d rgb = e * SensorAlbedo(Albedo(*patch.texture, patch.seed, ab));
-        texels.at<cv::Vec3b>(j, i) = {cv::saturate_cast<std::uint8_t>(rgb.x()),
-                                      cv::saturate_cast<std::uint8_t>(rgb.y()),
-                                      cv::saturate_cast<std::uint8_t>(rgb.z())};
-      }
-    }
-    textures_.push_back(UploadTexture(texels, 1.0f));
-    return textures_.back();
+  }
+  return texels;
+}
+
+unsigned GlScene::AddPatch(const Patch& patch) {
+  const unsigned texture = NewTexture();
+  textures_.push_back(texture);
+  const Eigen::Vector3d half_diagonal = (patch.axis_a + patch.axis_b) / 2;
+  unbaked_.push_back({patch, texture, patch.origin + half_diagonal, half_diagonal.norm()});
+  return texture;
+}
+
+void GlScene::BakeVisiblePatches(const Eigen::Isometry3d& T_world_camera,
+                                 const camera::CameraModel& pinhole) {
+  // The view's frustum as four planes through the camera centre (the image's outer pixel edges)
+  // and the near plane, each with its inward unit normal in the camera frame.
+  const double u0 = -0.5, u1 = pinhole.width - 0.5, v0 = -0.5, v1 = pinhole.height - 0.5;
+  const Eigen::Vector3d planes[4] = {Eigen::Vector3d(pinhole.fx, 0, pinhole.cx - u0).normalized(),
+                                     Eigen::Vector3d(-pinhole.fx, 0, u1 - pinhole.cx).normalized(),
+                                     Eigen::Vector3d(0, pinhole.fy, pinhole.cy - v0).normalized(),
+                                     Eigen::Vector3d(0, -pinhole.fy, v1 - pinhole.cy).normalized()};
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  auto in_view = [&](const UnbakedPatch& p) {
+    const Eigen::Vector3d c = T_camera_world * p.centre;
+    if (c.z() < kNear - p.radius) return false;
+    return std::all_of(std::begin(planes), std::end(planes),
+                       [&](const Eigen::Vector3d& n) { return n.dot(c) >= -p.radius; });
   };
+  std::erase_if(unbaked_, [&](const UnbakedPatch& p) {
+    if (!in_view(p)) return false;
+    UploadTexture(p.texture, Bake(p.patch), 1.0f);
+    return true;
+  });
+}
+
+void GlScene::BuildStaticScene() {
   auto draw_patch = [&](const Patch& patch, unsigned texture) {
     glBindTexture(GL_TEXTURE_2D, texture);
     glBegin(GL_QUADS);
@@ -231,7 +311,7 @@ void GlScene::BuildStaticScene() {
                     lo.y(),
                     &looks.floor,
                     seed};
-  const unsigned floor_texture = bake(floor);
+  const unsigned floor_texture = AddPatch(floor);
   std::vector<std::pair<Patch, unsigned>> patches;
   double along = 0.0;
   for (size_t i = 0; i < n; ++i) {
@@ -245,7 +325,7 @@ void GlScene::BuildStaticScene() {
                      0.0,
                      &looks.walls,
                      seed + 1};
-    patches.push_back({wall, bake(wall)});
+    patches.push_back({wall, AddPatch(wall)});
     along += (b - a).norm();
   }
   for (size_t k = 0; k < world_.boxes.size(); ++k) {
@@ -263,7 +343,7 @@ void GlScene::BuildStaticScene() {
                        0.0,
                        &looks.boxes,
                        seed + 10 + 5 * k + e};
-      patches.push_back({side, bake(side)});
+      patches.push_back({side, AddPatch(side)});
     }
     const Patch lid{Eigen::Vector3d(c[0].x(), c[0].y(), top),
                     Eigen::Vector3d(c[1].x() - c[0].x(), c[1].y() - c[0].y(), 0.0),
@@ -273,12 +353,11 @@ void GlScene::BuildStaticScene() {
                     0.0,
                     &looks.boxes,
                     seed + 14 + 5 * k};
-    patches.push_back({lid, bake(lid)});
+    patches.push_back({lid, AddPatch(lid)});
   }
-  for (const auto& marker : world_.markers) MarkerTexture(marker);
-  outside_floor_rgb_ = 0.7 * Shade(looks.floor.colour_rgb, Eigen::Vector3d(lo.x(), lo.y(), 0.0),
-                                   Eigen::Vector3d::UnitZ());
 
+  // Before the display list: it would record the uploads and repeat them at every call.
+  for (const auto& marker : world_.markers) MarkerTexture(marker);
   static_list_ = glGenLists(1);
   glNewList(static_list_, GL_COMPILE);
   glEnable(GL_TEXTURE_2D);
@@ -295,6 +374,13 @@ void GlScene::BuildStaticScene() {
   glEnd();
   for (const auto& [patch, texture] : patches) draw_patch(patch, texture);
   glDisable(GL_TEXTURE_2D);
+  DrawMarkers(world_.markers, Eigen::Isometry3d::Identity());
+  glEndList();
+
+  // What lies outside: drawn last, so that the depth test discards it wherever the arena covers
+  // it (cheaper than drawing it first and overdrawing).
+  exterior_list_ = glGenLists(1);
+  glNewList(exterior_list_, GL_COMPILE);
   // Wall tops and outer sides: plain, lit at their corners.
   const std::vector<Eigen::Vector2d> outer = OuterOutline(world_.walls);
   const Eigen::Vector3d wall_rgb = looks.walls.colour_rgb;
@@ -318,7 +404,16 @@ void GlScene::BuildStaticScene() {
     }
   }
   glEnd();
-  for (const auto& marker : world_.markers) DrawMarker(marker, marker.T_world_marker);
+  // The room's floor beyond the walls, a millimetre down.
+  const Eigen::Vector3d outside_floor_rgb =
+      0.7 *
+      Shade(looks.floor.colour_rgb, Eigen::Vector3d(lo.x(), lo.y(), 0.0), Eigen::Vector3d::UnitZ());
+  glBegin(GL_QUADS);
+  Colour(outside_floor_rgb);
+  for (const auto& [x, y] : {std::pair{-50.0, -50.0}, {50.0, -50.0}, {50.0, 50.0}, {-50.0, 50.0}}) {
+    glVertex3d(x, y, -0.001);
+  }
+  glEnd();
   glEndList();
 }
 
@@ -327,41 +422,50 @@ unsigned GlScene::MarkerTexture(const PlacedMarker& marker) {
   const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
   const auto key = std::make_tuple(marker.id, square, quiet);
   if (auto it = marker_textures_.find(key); it != marker_textures_.end()) return it->second;
-  const cv::Mat bitmap = markers::RenderMarkerBitmap(marker.id, square, quiet);
-  // Printed ink and paper reflect some and most of the light: the texture holds their albedo.
-  cv::Mat grey;
-  bitmap.convertTo(grey, CV_8U, kPaperAlbedo - kInkAlbedo, 255.0 * kInkAlbedo);
-  cv::Mat rgb;
-  cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
-  const unsigned id =
-      UploadTexture(rgb, std::min(max_anisotropy_, static_cast<float>(options_.marker_anisotropy)));
+  // The texture holds the albedo of printed ink and paper; the light comes from the corners.
+  const unsigned id = NewTexture();
+  UploadTexture(id, MarkerAlbedo(marker.id, square, quiet),
+                std::min(max_anisotropy_, static_cast<float>(options_.marker_anisotropy)));
   textures_.push_back(id);
   marker_textures_[key] = id;
   return id;
 }
 
-void GlScene::DrawMarker(const PlacedMarker& marker, const Eigen::Isometry3d& T_world_marker) {
-  const int square = options_.marker_texels;
-  const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
-  // The quad's half side: the black square's exactly, plus the quiet zone as the texture has it.
-  const double half = marker.side_m / 2 + quiet * marker.side_m / square;
-  const Eigen::Vector3d normal = -T_world_marker.linear().col(2);
+void GlScene::DrawMarkers(std::span<const PlacedMarker> markers,
+                          const Eigen::Isometry3d& T_world_frame) {
+  if (markers.empty()) return;
+  std::vector<std::pair<unsigned, const PlacedMarker*>> by_texture;
+  for (const PlacedMarker& marker : markers) by_texture.push_back({MarkerTexture(marker), &marker});
+  std::stable_sort(by_texture.begin(), by_texture.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, MarkerTexture(marker));
   // Lit at the corners: OpenGL clamps vertex colours to 1, so a marker under more light than
   // makes white read full scale saturates at its paper's albedo.
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   // Drawn on its surface's plane: the polygon offset wins the depth test without moving it.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(-1.0f, -4.0f);
-  glBegin(GL_QUADS);
-  const double corners[4][2] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
-  for (const auto& c : corners) {
-    const Eigen::Vector3d p = T_world_marker * Eigen::Vector3d(c[0], c[1], 0.0);
-    Colour(Shade(Eigen::Vector3d::Ones(), p, normal));
-    // Texture row 0 is the bitmap's top row: marker y = -half.
-    glTexCoord2d((c[0] + half) / (2 * half), (c[1] + half) / (2 * half));
-    Vertex(p);
+  for (size_t k = 0; k < by_texture.size(); ++k) {
+    if (k == 0 || by_texture[k].first != by_texture[k - 1].first) {
+      if (k > 0) glEnd();
+      glBindTexture(GL_TEXTURE_2D, by_texture[k].first);
+      glBegin(GL_QUADS);
+    }
+    const PlacedMarker& marker = *by_texture[k].second;
+    const Eigen::Isometry3d T_world_marker = T_world_frame * marker.T_world_marker;
+    const int square = options_.marker_texels;
+    const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
+    // The quad's half side: the black square's exactly, plus the quiet zone as the texture has it.
+    const double half = marker.side_m / 2 + quiet * marker.side_m / square;
+    const Eigen::Vector3d normal = -T_world_marker.linear().col(2);
+    const double corners[4][2] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+    for (const auto& c : corners) {
+      const Eigen::Vector3d p = T_world_marker * Eigen::Vector3d(c[0], c[1], 0.0);
+      Colour(Shade(Eigen::Vector3d::Ones(), p, normal));
+      // Texture row 0 is the bitmap's top row: marker y = -half.
+      glTexCoord2d((c[0] + half) / (2 * half), (c[1] + half) / (2 * half));
+      Vertex(p);
+    }
   }
   glEnd();
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -391,15 +495,15 @@ void GlScene::DrawBody(const RenderBody& body) {
     }
   }
   glEnd();
-  for (const auto& marker : body.markers) {
-    DrawMarker(marker, body.T_world_body * marker.T_world_marker);
-  }
+  DrawMarkers(body.markers, body.T_world_body);
 }
 
 cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
                         std::span<const RenderBody> bodies) {
   const int w = pinhole.width, h = pinhole.height;
   MakeCurrent(w, h);
+  BakeVisiblePatches(T_world_camera, pinhole);
+  if (options_.multisamples > 1) BindMultisampleTarget(w, h);
   glViewport(0, 0, w, h);
   // Camera-frame points straight to clip space with OpenCV's pixel centres: NDC x = 2 (u + 0.5)
   // / w - 1. Image row v lands on framebuffer row v counted from the bottom, which OSMesa stores
@@ -427,14 +531,14 @@ cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::C
   glDepthFunc(GL_LEQUAL);
   glCallList(static_list_);
   for (const RenderBody& body : bodies) DrawBody(body);
-  // The room's floor beyond the walls, last and a millimetre down, so that the depth test
-  // discards it wherever the arena covers it (cheaper than drawing it first and overdrawing).
-  glBegin(GL_QUADS);
-  Colour(outside_floor_rgb_);
-  for (const auto& [x, y] : {std::pair{-50.0, -50.0}, {50.0, -50.0}, {50.0, 50.0}, {-50.0, 50.0}}) {
-    glVertex3d(x, y, -0.001);
+  glCallList(exterior_list_);
+  if (options_.multisamples > 1) {
+    // Resolve: each pixel the mean of its samples, into OSMesa's buffer.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_framebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
-  glEnd();
   glFinish();
   return cv::Mat(h, w, CV_8UC4, buffer_.data());
 }

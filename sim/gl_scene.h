@@ -1,10 +1,11 @@
 // The world as OpenGL geometry in one OSMesa context: static surfaces (floor, walls, boxes) with
-// their pattern and light baked into mipmapped textures, compiled once into a display list;
-// markers as textured quads lit at their corners; moving bodies drawn each frame. Draws pinhole
-// views only: camera_warp.h adds the lens.
+// their pattern and light baked into mipmapped textures (when first in view), compiled once into
+// a display list; markers as textured quads lit at their corners; moving bodies drawn each frame.
+// Draws pinhole views only: camera_warp.h adds the lens.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <map>
 #include <opencv2/core.hpp>
 #include <span>
@@ -31,9 +32,33 @@ class GlScene {
                  std::span<const RenderBody> bodies);
 
  private:
+  // A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
+  // with its pattern coordinates starting at (a0, b0) metres.
+  struct Patch {
+    Eigen::Vector3d origin, axis_a, axis_b, normal;
+    double a0 = 0.0, b0 = 0.0;
+    const SurfaceTexture* texture;
+    std::uint64_t seed;
+  };
+  // A patch whose texture is named in the display list but not baked yet: baking is the bulk of
+  // the set-up, and a short run never sees some surfaces. Baked the first time its bounding
+  // sphere meets a view's frustum; the texels do not depend on when.
+  struct UnbakedPatch {
+    Patch patch;
+    unsigned texture;
+    Eigen::Vector3d centre;
+    double radius;
+  };
+
   void MakeCurrent(int width, int height);
+  void BindMultisampleTarget(int width, int height);
+  cv::Mat Bake(const Patch& patch) const;  // CV_8UC1 (grey) or CV_8UC3 (colour), light included
+  unsigned AddPatch(const Patch& patch);   // a texture name, baked when first in view
+  void BakeVisiblePatches(const Eigen::Isometry3d& T_world_camera,
+                          const camera::CameraModel& pinhole);
   unsigned MarkerTexture(const PlacedMarker& marker);
-  void DrawMarker(const PlacedMarker& marker, const Eigen::Isometry3d& T_world_marker);
+  // One textured quad per marker, grouped by texture (markers of one ID share theirs).
+  void DrawMarkers(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame);
   void DrawBody(const RenderBody& body);
   void BuildStaticScene();
   // Albedo as the sensor sees it: unchanged in colour, its luminance on all channels in grey.
@@ -47,11 +72,15 @@ class GlScene {
   void* context_ = nullptr;  // OSMesaContext
   std::vector<unsigned char> buffer_;
   int buffer_width_ = 0, buffer_height_ = 0;
+  // Multisampled framebuffer, resolved into buffer_ after drawing (options_.multisamples > 1).
+  unsigned msaa_framebuffer_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
+  int msaa_width_ = 0, msaa_height_ = 0;
   float max_anisotropy_ = 1.0f;
   std::vector<unsigned> textures_;
+  std::vector<UnbakedPatch> unbaked_;
   std::map<std::tuple<int, int, int>, unsigned> marker_textures_;  // (id, square, quiet) texels
-  unsigned static_list_ = 0;
-  Eigen::Vector3d outside_floor_rgb_;
+  unsigned static_list_ = 0;    // floor, inner faces of the walls, boxes, markers
+  unsigned exterior_list_ = 0;  // wall tops and outer sides, the floor beyond the walls
 };
 
 }  // namespace otslam::sim

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/camera_warp.h"
@@ -17,6 +18,8 @@ bool RendererOptions::IsValid(std::string* error) const {
     return false;
   };
   if (supersampling < 1 || supersampling > 4) return fail("supersampling must be 1 to 4");
+  // llvmpipe offers 4 samples only.
+  if (multisamples != 1 && multisamples != 4) return fail("multisamples must be 1 or 4");
   for (double v : {exposure, noise_sigma, blur_sigma_px, vignetting, texel_m}) {
     if (!std::isfinite(v)) return fail("options must be finite numbers");
   }
@@ -36,9 +39,22 @@ RendererOptions DefaultRendererOptions() { return RendererOptions{}; }
 
 namespace {
 
+// The distortion maps of a camera model, made once per process: inverting the lens at every
+// pixel takes 40 ms (over a second in a debug build), and every renderer wants the same maps.
+std::shared_ptr<const CameraWarp> SharedCameraWarp(const camera::CameraModel& camera) {
+  static std::mutex mutex;
+  static std::vector<std::shared_ptr<const CameraWarp>> warps;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& warp : warps) {
+    if (SameCamera(warp->camera, camera)) return warp;
+  }
+  warps.push_back(std::make_shared<const CameraWarp>(MakeCameraWarp(camera)));
+  return warps.back();
+}
+
 // What a camera model needs, computed on its first photo.
 struct CameraSetup {
-  CameraWarp warp;
+  std::shared_ptr<const CameraWarp> warp;
   camera::CameraModel drawn;  // the pinhole at the supersampled size, as OpenGL draws it
   SensorEffects effects;
 };
@@ -54,12 +70,12 @@ struct Renderer::Impl {
 
   const CameraSetup& SetupFor(const camera::CameraModel& camera) {
     for (const auto& setup : setups) {
-      if (SameCamera(setup.warp.camera, camera)) return setup;
+      if (SameCamera(setup.warp->camera, camera)) return setup;
     }
-    CameraWarp warp = MakeCameraWarp(camera);
+    std::shared_ptr<const CameraWarp> warp = SharedCameraWarp(camera);
     const int ss = options.supersampling;
     const camera::CameraModel drawn =
-        warp.pinhole.ScaledTo(warp.pinhole.width * ss, warp.pinhole.height * ss);
+        warp->pinhole.ScaledTo(warp->pinhole.width * ss, warp->pinhole.height * ss);
     setups.push_back({std::move(warp), drawn, SensorEffects(options, camera.width, camera.height)});
     return setups.back();
   }
@@ -87,11 +103,11 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
     cv::extractChannel(rgba, image, 0);  // grey scenes have R = G = B
   }
   if (impl_->options.supersampling > 1) {
-    cv::resize(image, image, cv::Size(setup.warp.pinhole.width, setup.warp.pinhole.height), 0, 0,
+    cv::resize(image, image, cv::Size(setup.warp->pinhole.width, setup.warp->pinhole.height), 0, 0,
                cv::INTER_AREA);
   }
   const double background = 255.0 * impl_->world.lighting.background;
-  image = setup.warp.Apply(image, cv::Scalar::all(background));
+  image = setup.warp->Apply(image, cv::Scalar::all(background));
   setup.effects.Apply(image, rng);
   return image;
 }

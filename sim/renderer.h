@@ -21,9 +21,16 @@
 namespace otslam::sim {
 
 struct RendererOptions {
-  // Samples per pixel along each axis (1..4): the scene is drawn at this multiple of the image
-  // size and area-averaged, so edges are anti-aliased as a real sensor integrates them.
+  // Anti-aliasing: supersampling draws the scene at this multiple of the image size along each
+  // axis (1..4) and area-averages it, which filters the markers' textures as well as the
+  // geometric edges; OpenGL multisampling (1 = off, 4 samples per pixel) smooths the geometric
+  // edges only (walls, boxes, the markers' outer border), the markers' black squares being
+  // texture edges. CPU per 640x480 photo on llvmpipe (README): about 19 ms at 2x2, 5.7 ms at 1
+  // sample, 16 ms at 1 sample with MSAA 4. The default stays 2x2, the pixels every test and
+  // scenario run was made with: the detector's tests pass at 1 sample too, but the single-seed
+  // end-to-end runs (tests/scenario_run_test.cc) change course with any change of pixels.
   int supersampling = 2;
+  int multisamples = 1;
   // Scene-to-sensor gain: a white surface under irradiance 1 (worlds/README.md) reads 255 at 1.
   double exposure = 1.0;
   double noise_sigma = 2.0;    // grey levels, Gaussian read noise added to every pixel

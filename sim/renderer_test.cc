@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "sim/camera_mount.h"
+#include "sim/camera_warp.h"
 #include "sim/world_loader.h"
 
 namespace otslam::sim {
@@ -217,10 +219,31 @@ TEST(Renderer, SameSeedSamePixelsOtherSeedOtherNoise) {
   cv::Scalar mean, sigma;
   cv::meanStdDev(difference, mean, sigma);
   EXPECT_NEAR(sigma[0], std::sqrt(2.0) * TestOptions().noise_sigma, 0.3);
-  // A second renderer of the same world gives the same pixels.
+  // A second renderer of the same world gives the same pixels, although it bakes the surfaces'
+  // textures in another order (each the first time it is in view): here after looking the other
+  // way first.
   Renderer twin(world, TestOptions());
-  std::mt19937_64 d(7);
+  std::mt19937_64 d(7), e(9);
+  twin.RenderCamera(CameraPoseInWorld({1.7, 0.9, 3.0}, 0.0, Mount()), camera, e);
   EXPECT_EQ(Fnv1a(twin.RenderCamera(T, camera, d)), Fnv1a(first));
+}
+
+TEST(Renderer, MultisampledEdgesLandWhereTheCameraModelProjectsThem) {
+  RendererOptions options = TestOptions();
+  options.noise_sigma = 0.0;
+  options.multisamples = 4;
+  const World world = LoadWorld(kArena);
+  Renderer renderer(world, options);
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const Eigen::Isometry3d T = CameraPoseInWorld({1.45, 0.3, 0.0}, 0.0, Mount(), 0.1);
+  std::mt19937_64 rng(1);
+  const cv::Mat image = renderer.RenderCamera(T, camera, rng);
+  const PlacedMarker& p3 = *std::find_if(world.markers.begin(), world.markers.end(),
+                                         [](const PlacedMarker& m) { return m.name == "P3"; });
+  const EdgeFit fit = FitSquareEdges(image, camera, T.inverse() * p3.T_world_marker, p3.side_m);
+  EXPECT_GT(fit.samples, 100);
+  EXPECT_LT(std::abs(fit.mean_px), 0.1);
+  EXPECT_LT(fit.max_abs_px, 0.3);
 }
 
 TEST(Renderer, ColourOutputAndOtherCameraSizes) {
@@ -250,6 +273,39 @@ TEST(Renderer, TopDownShowsMarkersWhereTheyAre) {
   EXPECT_LT(p0[2], 60);
 }
 
+TEST(CameraWarp, InterpolatedMapsFollowTheExactInverseOfTheLens) {
+  // A pinhole image whose value is its own column (row) coordinate: the warped image then reads,
+  // at each output pixel, where the map sends it (to remap's 1/32 px).
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const CameraWarp warp = MakeCameraWarp(camera);
+  cv::Mat columns(warp.pinhole.height, warp.pinhole.width, CV_32F);
+  cv::Mat rows(columns.size(), CV_32F);
+  for (int v = 0; v < columns.rows; ++v) {
+    for (int u = 0; u < columns.cols; ++u) {
+      columns.at<float>(v, u) = static_cast<float>(u);
+      rows.at<float>(v, u) = static_cast<float>(v);
+    }
+  }
+  const cv::Mat x = warp.Apply(columns, cv::Scalar(-1)), y = warp.Apply(rows, cv::Scalar(-1));
+  double worst = 0.0;
+  int compared = 0;
+  for (int v = 0; v < camera.height; v += 7) {
+    for (int u = 0; u < camera.width; u += 7) {
+      const Eigen::Vector2d ray = camera.Undistort({u, v});
+      if ((camera.Project({ray.x(), ray.y(), 1.0}) - Eigen::Vector2d(u, v)).norm() > 0.02) {
+        continue;  // the lens folds over here (the bottom-right corner): no ray
+      }
+      const Eigen::Vector2d exact(camera.fx * ray.x() + warp.pinhole.cx,
+                                  camera.fy * ray.y() + warp.pinhole.cy);
+      const double e = (Eigen::Vector2d(x.at<float>(v, u), y.at<float>(v, u)) - exact).norm();
+      worst = std::max(worst, e);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 6000);
+  EXPECT_LT(worst, 0.05);  // px: remap's fixed point (1/32 px) and the grid's interpolation
+}
+
 TEST(RendererOptions, RejectsNonsense) {
   EXPECT_TRUE(DefaultRendererOptions().IsValid(nullptr));
   std::string why;
@@ -257,6 +313,10 @@ TEST(RendererOptions, RejectsNonsense) {
   options.supersampling = 0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_EQ(why, "supersampling must be 1 to 4");
+  options = DefaultRendererOptions();
+  options.multisamples = 2;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_EQ(why, "multisamples must be 1 or 4");
   options = DefaultRendererOptions();
   options.vignetting = 1.5;
   EXPECT_FALSE(options.IsValid(&why));

@@ -1,8 +1,11 @@
 #include "sim/sensor_effects.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace otslam::sim {
 namespace {
@@ -22,44 +25,54 @@ std::vector<float> GaussianTable(size_t n, double sigma) {
   return table;
 }
 
+std::shared_ptr<const std::vector<float>> SharedGaussianTable(size_t n, double sigma) {
+  static std::mutex mutex;
+  static std::map<std::pair<size_t, double>, std::shared_ptr<const std::vector<float>>> tables;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& table = tables[{n, sigma}];
+  if (!table) table = std::make_shared<const std::vector<float>>(GaussianTable(n, sigma));
+  return table;
+}
+
 }  // namespace
 
 SensorEffects::SensorEffects(const RendererOptions& options, int width, int height)
-    : blur_sigma_px_(options.blur_sigma_px) {
+    : channels_(options.colour ? 3 : 1), blur_sigma_px_(options.blur_sigma_px) {
   // Vignetting falls as the square of the distance from the centre, to (1 - vignetting) at the
   // corners.
-  gain_.create(height, width, CV_32F);
+  gain_.create(height, width * channels_, CV_32F);
   const double cx = (width - 1) / 2.0, cy = (height - 1) / 2.0;
   const double corner2 = cx * cx + cy * cy;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       const double r2 = ((u - cx) * (u - cx) + (v - cy) * (v - cy)) / corner2;
-      gain_.at<float>(v, u) = static_cast<float>(1.0 - options.vignetting * r2);
+      for (int c = 0; c < channels_; ++c) {
+        gain_.at<float>(v, u * channels_ + c) = static_cast<float>(1.0 - options.vignetting * r2);
+      }
     }
   }
   if (options.noise_sigma > 0.0) {
-    // Four frames' worth (of BGR), read from a random offset each time.
-    noise_ = GaussianTable(static_cast<size_t>(4) * width * height * 3, options.noise_sigma);
+    noise_ = SharedGaussianTable(static_cast<size_t>(4) * width * height * 3, options.noise_sigma);
   }
 }
 
 void SensorEffects::Apply(cv::Mat& image, std::mt19937_64& rng) const {
-  CV_Assert(image.depth() == CV_8U && image.rows == gain_.rows && image.cols == gain_.cols);
+  CV_Assert(image.depth() == CV_8U && image.channels() == channels_ && image.rows == gain_.rows &&
+            image.cols * channels_ == gain_.cols);
   if (blur_sigma_px_ > 0.0) cv::GaussianBlur(image, image, cv::Size(), blur_sigma_px_);
-  const int channels = image.channels();
-  const size_t samples = static_cast<size_t>(image.cols) * channels;
-  const size_t span = samples * image.rows;
-  const size_t offset = noise_.empty() ? 0 : static_cast<size_t>(rng() % (noise_.size() - span));
-  for (int v = 0; v < image.rows; ++v) {
-    std::uint8_t* row = image.ptr<std::uint8_t>(v);
-    const float* gain = gain_.ptr<float>(v);
-    const float* noise = noise_.empty() ? nullptr : noise_.data() + offset + v * samples;
-    for (size_t i = 0; i < samples; ++i) {
-      float value = row[i] * gain[i / channels];
-      if (noise) value += noise[i];
-      row[i] = cv::saturate_cast<std::uint8_t>(value);
-    }
+  // Gain, noise, rounding and clamping by OpenCV's vectorised passes over the whole image, in
+  // float as a per-pixel loop would do them.
+  const cv::Mat samples = image.reshape(1);
+  cv::Mat value;
+  samples.convertTo(value, CV_32F);
+  cv::multiply(value, gain_, value);
+  if (noise_) {
+    const size_t span = gain_.total();
+    const size_t offset = static_cast<size_t>(rng() % (noise_->size() - span));
+    cv::add(value, cv::Mat(gain_.size(), CV_32F, const_cast<float*>(noise_->data() + offset)),
+            value);
   }
+  value.convertTo(samples, CV_8U);  // rounds and saturates, into the image's own pixels
 }
 
 }  // namespace otslam::sim

@@ -3,6 +3,7 @@
 // rendered 8-bit image, grey or BGR, after the lens distortion.
 #pragma once
 
+#include <memory>
 #include <opencv2/core.hpp>
 #include <random>
 #include <vector>
@@ -13,6 +14,7 @@ namespace otslam::sim {
 
 class SensorEffects {
  public:
+  // For images of `width` x `height` pixels with the channels options.colour says.
   SensorEffects(const RendererOptions& options, int width, int height);
 
   // In place. Noise comes from a fixed table of Gaussian samples read from an offset drawn from
@@ -20,9 +22,12 @@ class SensorEffects {
   void Apply(cv::Mat& image, std::mt19937_64& rng) const;
 
  private:
+  int channels_;
   double blur_sigma_px_;
-  cv::Mat gain_;              // CV_32F: 1 at the centre, less toward the corners
-  std::vector<float> noise_;  // N(0, noise_sigma^2) samples
+  cv::Mat gain_;  // CV_32F, one per sample (pixel and channel): 1 at the centre, less outward
+  // N(0, noise_sigma^2) samples, four BGR frames' worth; shared by the renderers of a process
+  // (15 MB and a tenth of a second to make for 640x480).
+  std::shared_ptr<const std::vector<float>> noise_;
 };
 
 }  // namespace otslam::sim
