@@ -52,7 +52,8 @@ endif()
 
 # Broken input files through the real program: exit code 2 and one clear message each.
 otslam_test(cli_bad_input_test SOURCES cli_bad_input_test.cc LINK otslam_core opencv_imgcodecs)
-target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_command}")
+target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_command}"
+                                                      OTSLAM_TEST_WITH_SIM=$<BOOL:${OTSLAM_BUILD_SIM}>)
 add_dependencies(cli_bad_input_test otslam)
 
 # The inputs the fuzzers found crashing a parser (tests/fuzz, tools/fuzz.sh), fed to it again.

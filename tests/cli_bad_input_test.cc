@@ -328,6 +328,17 @@ std::vector<BrokenCase> Cases() {
 // ctest lists each case by its name, not its bytes.
 void PrintTo(const BrokenCase& c, std::ostream* out) { *out << c.name; }
 
+// A build without the simulator (the Pi's) has no `render`, and its `run` cannot open a
+// simulated world: the cases through them are the simulator's.
+std::vector<BrokenCase> CasesForThisBuild() {
+  std::vector<BrokenCase> cases = Cases();
+  if (OTSLAM_TEST_WITH_SIM) return cases;
+  std::erase_if(cases, [](const BrokenCase& c) {
+    return c.args.starts_with("render ") || c.args.starts_with("run ");
+  });
+  return cases;
+}
+
 class BrokenFile : public ::testing::TestWithParam<BrokenCase> {};
 
 TEST_P(BrokenFile, ExitsTwoWithOneMessageNamingFileFieldAndExpectation) {
@@ -355,7 +366,7 @@ TEST_P(BrokenFile, ExitsTwoWithOneMessageNamingFileFieldAndExpectation) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BrokenFile, ::testing::ValuesIn(Cases()),
+INSTANTIATE_TEST_SUITE_P(Table, BrokenFile, ::testing::ValuesIn(CasesForThisBuild()),
                          [](const ::testing::TestParamInfo<BrokenCase>& param) {
                            std::string name = param.param.name;
                            for (char& ch : name) ch = std::isalnum(ch) ? ch : '_';
