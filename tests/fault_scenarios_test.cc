@@ -64,7 +64,8 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
-// `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes (docs/reliability.md):
+// `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
+// (docs/reliability.md):
 // spurious-echoes: evades on one phantom echo, 3 collisions, 16 of 27 markers spurious;
 // slow-left-side: no collision, map 7.6 cm RMS against the 2 cm bar;
 // battery-sag: no collision, map 2.5 cm RMS and extent 6.1 % off against 2 cm and 2 %.
