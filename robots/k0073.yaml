@@ -1,5 +1,5 @@
 # Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's
-# timing tables (Tables 3.3-3.5, sim/data/thesis_motion_tables.csv) and its battery
+# timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its battery
 # observation, starting from an earlier fit of this file (2000 evaluations from the first
 # hand-set model). Fields: robots/README.md.
 # Bar with 20 runs per row: 15 of 30 rows.

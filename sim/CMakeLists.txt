@@ -24,17 +24,14 @@ otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/thesis_motion_tables.csv OTSLAM_MOTION_TABLES_CSV)
-configure_file(motion_tables_data.cc.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc @ONLY)
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc
-               square_room.cc motion_tables.cc motion_experiment.cc sim_config.cc
-               nelder_mead.cc motion_fit.cc fixed_camera.cc camera_characterization.cc
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/motion_tables_data.cc)
+               square_room.cc motion_experiment.cc sim_config.cc
+               nelder_mead.cc motion_fit.cc fixed_camera.cc overhead_rig.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
-            sim_config_test.cc motion_tables_test.cc sim_camera_test.cc LINK otslam_sim)
-# The overhead camera's tables against the true poses of the same runs: 36 photos, the detector.
-otslam_test(sim_characterization_test SOURCES camera_characterization_test.cc LINK otslam_sim
+            sim_config_test.cc motion_experiment_test.cc sim_camera_test.cc LINK otslam_sim)
+# The overhead camera's tables against the true poses of the same runs: the rig of
+# core/motion/overhead_rig.h on the simulator, its FixedCamera, the renderer and the detector.
+otslam_test(sim_characterization_test SOURCES overhead_rig_test.cc LINK otslam_sim
             LABELS heavy)
 
 otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)

@@ -8,25 +8,11 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
-#include "sim/motion_tables.h"
+#include "core/motion/motion_measure.h"
+#include "core/motion/motion_tables.h"
 #include "sim/robot_model.h"
 
 namespace otslam::sim {
-
-// One run's outcome in the tables' units (see MotionRow).
-struct MotionMeasure {
-  double deg = 0.0;
-  double cm = 0.0;
-};
-
-// A heading change in degrees as the tables count it: turns and arcs go left, so they read in
-// [-90, 270) (a 1 s turn passes 180 degrees); straight runs in (-180, 180].
-double TurnDegrees(MotionKind kind, double yaw_change_rad);
-// From the robot's poses before and after a run, and where on the robot the marker sits (B).
-MotionMeasure MeasureFromPoses(MotionKind kind, const geometry::Pose2& before,
-                               const geometry::Pose2& after, const Eigen::Vector2d& marker_in_b);
-// Mean and sample standard deviation of the runs.
-MotionRow Summarize(double t_s, const std::vector<MotionMeasure>& runs);
 
 struct MotionExperimentOptions {
   int runs = 10;                // per duration, as in the thesis
@@ -37,8 +23,9 @@ struct MotionExperimentOptions {
 
 // Runs of `kind` for `t_s` on a fresh simulated robot on an open floor (one robot for all the
 // runs, put back between them as the thesis did by hand).
-std::vector<MotionMeasure> SimulateMotionRuns(const RobotModel& model, MotionKind kind, double t_s,
-                                              const MotionExperimentOptions& options);
+std::vector<motion::MotionMeasure> SimulateMotionRuns(const RobotModel& model,
+                                                      motion::MotionKind kind, double t_s,
+                                                      const MotionExperimentOptions& options);
 // One run without the model's random variation but with a chosen deviation from it: the motors
 // run for t_s + duration_offset_s with each side's speed scaled (what a variation draw does).
 struct RunDeviation {
@@ -46,11 +33,11 @@ struct RunDeviation {
   double left_factor = 1.0;
   double right_factor = 1.0;
 };
-MotionMeasure SimulateRun(const RobotModel& model, MotionKind kind, double t_s,
-                          const RunDeviation& deviation, double settle_s = 0.5);
+motion::MotionMeasure SimulateRun(const RobotModel& model, motion::MotionKind kind, double t_s,
+                                  const RunDeviation& deviation, double settle_s = 0.5);
 
 // The whole table at the thesis's durations.
-std::vector<MotionRow> SimulateMotionTable(const RobotModel& model, MotionKind kind,
-                                           const MotionExperimentOptions& options);
+std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model, motion::MotionKind kind,
+                                                   const MotionExperimentOptions& options);
 
 }  // namespace otslam::sim

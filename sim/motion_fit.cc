@@ -42,8 +42,8 @@ RobotModel DecodeMeans(RobotModel m, const std::vector<double>& x) {
   return m;
 }
 
-double Quantity(MotionKind kind, const MotionMeasure& m) {
-  return kind == MotionKind::kStraight ? m.cm : m.deg;
+double Quantity(motion::MotionKind kind, const motion::MotionMeasure& m) {
+  return kind == motion::MotionKind::kStraight ? m.cm : m.deg;
 }
 
 // Stage 2: predicted sd of each row from its sensitivities to the duration and to each side's
@@ -59,8 +59,8 @@ std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle
   const RobotModel quiet = Quiet(model);
   constexpr double kDt = 0.01, kDs = 0.05;
   std::vector<RowSensitivity> rows;
-  for (MotionKind kind : kMotionKinds) {
-    for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(kind)].rows) {
+  for (motion::MotionKind kind : motion::kMotionKinds) {
+    for (const motion::MotionRow& row : motion::ThesisMotionTables()[static_cast<int>(kind)].rows) {
       auto q = [&](const RunDeviation& d) {
         return Quantity(kind, SimulateRun(quiet, kind, row.t_s, d, settle_s));
       };
@@ -70,7 +70,7 @@ std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle
       const double dr = (q({0, 1, 1 + kDs}) - q({0, 1, 1 - kDs})) / (2 * kDs);
       s.d_sides2 = dl * dl + dr * dr;
       s.d_common = (q({0, 1 + kDs, 1 + kDs}) - q({0, 1 - kDs, 1 - kDs})) / (2 * kDs);
-      s.measured_sd = BarQuantityOf(kind, row).sd;
+      s.measured_sd = motion::BarQuantityOf(kind, row).sd;
       rows.push_back(s);
     }
   }
@@ -81,7 +81,7 @@ std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle
 double TurnAngleAt(const RobotModel& model, double factor, double settle_s) {
   RobotModel scaled = Quiet(model);
   scaled.drive.primitive_duty = std::min(1.0, model.drive.primitive_duty * factor);
-  return SimulateRun(scaled, MotionKind::kTurn, 0.5, {}, settle_s).deg;
+  return SimulateRun(scaled, motion::MotionKind::kTurn, 0.5, {}, settle_s).deg;
 }
 
 // The supply factor at which a 0.5 s turn reaches `target_deg` (bisection; the angle grows with
@@ -95,11 +95,12 @@ double FactorForTurn(const RobotModel& model, double target_deg, double settle_s
   return (lo + hi) / 2;
 }
 
-const MotionRow& TurnRow(double t_s) {
-  for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(MotionKind::kTurn)].rows) {
+const motion::MotionRow& TurnRow(double t_s) {
+  for (const motion::MotionRow& row :
+       motion::ThesisMotionTables()[static_cast<int>(motion::MotionKind::kTurn)].rows) {
     if (std::abs(row.t_s - t_s) < 1e-9) return row;
   }
-  return ThesisMotionTables()[0].rows.front();
+  return motion::ThesisMotionTables()[0].rows.front();
 }
 
 }  // namespace
@@ -107,15 +108,16 @@ const MotionRow& TurnRow(double t_s) {
 double MotionMeanCost(const RobotModel& model, double settle_s) {
   const RobotModel quiet = Quiet(model);
   double cost = 0.0;
-  for (MotionKind kind : kMotionKinds) {
-    for (const MotionRow& row : ThesisMotionTables()[static_cast<int>(kind)].rows) {
-      MotionRow simulated;
-      const MotionMeasure m = SimulateRun(quiet, kind, row.t_s, {}, settle_s);
+  for (motion::MotionKind kind : motion::kMotionKinds) {
+    for (const motion::MotionRow& row : motion::ThesisMotionTables()[static_cast<int>(kind)].rows) {
+      motion::MotionRow simulated;
+      const motion::MotionMeasure m = SimulateRun(quiet, kind, row.t_s, {}, settle_s);
       simulated.deg_mean = m.deg;
       simulated.cm_mean = m.cm;
-      const double tolerance = CheckBar(kind, row, simulated).mean_tolerance;
-      const double e =
-          std::abs(BarQuantityOf(kind, simulated).mean - BarQuantityOf(kind, row).mean) / tolerance;
+      const double tolerance = motion::CheckBar(kind, row, simulated).mean_tolerance;
+      const double e = std::abs(motion::BarQuantityOf(kind, simulated).mean -
+                                motion::BarQuantityOf(kind, row).mean) /
+                       tolerance;
       const double beyond = std::max(0.0, e - 0.8);
       cost += e * e + 20.0 * beyond * beyond;
     }

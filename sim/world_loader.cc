@@ -207,8 +207,8 @@ Face ParseMarkerFace(const io::YamlField& f, const World& world, PlacedMarker& m
   const bool on_wall = f.Has("wall"), on_box = f.Has("box");
   if (on_wall == on_box) {
     f.Fail(on_wall ? "give either 'wall' or 'box', not both"
-                   : "missing 'wall' (a wall index) or 'box' (a box name): the surface the "
-                     "marker is stuck on");
+                   : "missing 'wall' (a wall index), 'box' (a box name) or 'floor' ([x, y]): "
+                     "the surface the marker is stuck on");
   }
   if (on_wall) {
     if (f.Has("face")) f.Required("face").Fail("'face' belongs to markers on a box");
@@ -236,10 +236,51 @@ struct Footprint2 {
   double along_min, along_max, height_min, height_max;
 };
 
+// A marker lying flat on the floor at `floor: [x, y]`, its printed top (-y) along world yaw
+// `roll`: the floor reference of an overhead camera (core/motion/overhead_rig.h).
+PlacedMarker ParseFloorMarker(const io::YamlField& f, const World& world, double roll,
+                              PlacedMarker& marker, std::vector<Footprint2>& taken) {
+  for (const char* key : {"wall", "box", "face", "along", "height"}) {
+    if (f.Has(key)) {
+      f.Required(key).Fail(std::string("'") + key +
+                           "' belongs to markers on a wall or a box, not on the floor");
+    }
+  }
+  const io::YamlField at = f.Required("floor");
+  const Eigen::Vector2d centre = ReadVector2(at);
+  const double half = (marker.side_m / 2 + marker.quiet_zone_m) *
+                      (std::abs(std::cos(roll)) + std::abs(std::sin(roll)));
+  for (const Eigen::Vector2d& corner :
+       {Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, -half), Eigen::Vector2d(half, half),
+        Eigen::Vector2d(-half, half)}) {
+    if (!world.IsInsideWalls(centre + corner)) {
+      at.Fail("the marker (" + Format(2 * half) + " m wide with its quiet zone) at " +
+              Format(centre) + " is not inside the walls");
+    }
+  }
+  marker.surface = "floor";
+  for (const auto& other : taken) {
+    if (other.surface == marker.surface && centre.x() - half < other.along_max - kTolerance &&
+        other.along_min < centre.x() + half - kTolerance &&
+        centre.y() - half < other.height_max - kTolerance &&
+        other.height_min < centre.y() + half - kTolerance) {
+      at.Fail("the marker overlaps markers[" + std::to_string(other.index) + "] on the floor");
+    }
+  }
+  taken.push_back({marker.surface, taken.size(), centre.x() - half, centre.x() + half,
+                   centre.y() - half, centre.y() + half});
+  // Marker frame: z into the floor, -y (the printed top) along `roll`, x = y cross z.
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  const Eigen::Vector3d y(-std::cos(roll), -std::sin(roll), 0.0);
+  marker.T_world_marker.linear() << y.cross(z), y, z;
+  marker.T_world_marker.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+  return marker;
+}
+
 PlacedMarker ParseMarker(const io::YamlField& f, const World& world, const MarkerDefaults& defaults,
                          std::vector<Footprint2>& taken) {
-  f.ExpectOnlyKeys(
-      {"name", "id", "size", "quiet_zone", "wall", "box", "face", "along", "height", "roll"});
+  f.ExpectOnlyKeys({"name", "id", "size", "quiet_zone", "wall", "box", "face", "along", "height",
+                    "roll", "floor"});
   PlacedMarker marker;
   marker.name = f.StringOr("name", "");
   const io::YamlField id = f.Required("id");
@@ -251,6 +292,7 @@ PlacedMarker ParseMarker(const io::YamlField& f, const World& world, const Marke
   marker.side_m = f.PositiveNumberOr("size", defaults.side_m);
   marker.quiet_zone_m = f.NonNegativeNumberOr("quiet_zone", defaults.quiet_zone_m);
   const double roll = f.NumberOr("roll", 0.0);
+  if (f.Has("floor")) return ParseFloorMarker(f, world, roll, marker, taken);
 
   const Face face = ParseMarkerFace(f, world, marker);
   const double length = (face.end - face.start).norm();

@@ -66,8 +66,14 @@ const BrokenFile kBrokenFiles[] = {
      "9: field 'markers[1].box': no box named 'c' (boxes are listed before markers)"},
     {"marker-on-wall-and-box", "8: field 'markers[0]': give either 'wall' or 'box', not both"},
     {"marker-without-a-surface",
-     "8: field 'markers[0]': missing 'wall' (a wall index) or 'box' (a box name): the surface the "
-     "marker is stuck on"},
+     "8: field 'markers[0]': missing 'wall' (a wall index), 'box' (a box name) or 'floor' ([x, "
+     "y]): the surface the marker is stuck on"},
+    {"floor-marker-outside-the-walls",
+     "7: field 'markers[1].floor': the marker (0.15 m wide with its quiet zone) at (0.95, 0.5) is "
+     "not inside the walls"},
+    {"floor-marker-with-a-height",
+     "7: field 'markers[1].height': 'height' belongs to markers on a wall or a box, not on the "
+     "floor"},
     {"marker-on-the-box-top",
      "9: field 'markers[1].face': expected one of -y, +x, +y, -x, got '+z'"},
     {"wall-index-out-of-range",
@@ -164,6 +170,21 @@ void ExpectExplorable(const World& world) {
           << world.boxes[i].name << " and " << world.boxes[j].name;
     }
   }
+}
+
+// The overhead camera's floor reference in the characterisation world: flat on the floor, its
+// printed top (-y) along world x, z into the floor.
+TEST(LoadWorld, ResolvesAMarkerLyingOnTheFloor) {
+  const World world = LoadWorld(kSource / "worlds/open-floor.yaml");
+  const PlacedMarker* floor = nullptr;
+  for (const PlacedMarker& m : world.markers) floor = m.surface == "floor" ? &m : floor;
+  ASSERT_NE(floor, nullptr);
+  EXPECT_EQ(floor->id, 2);
+  EXPECT_NEAR(floor->T_world_marker.translation().z(), 0.0, 1e-12);
+  const Eigen::Matrix3d R = floor->T_world_marker.linear();
+  EXPECT_TRUE(R.col(1).isApprox(-Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(R.col(2).isApprox(-Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
 }
 
 TEST(LoadWorld, ThesisArena) {

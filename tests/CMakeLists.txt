@@ -50,6 +50,16 @@ if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   add_dependencies(fault_scenarios_test otslam)
 endif()
 
+# `otslam characterize` on a real robot without one: its refusals, and that the robot is never
+# opened when the overhead camera or an option is wrong.
+otslam_test(cli_characterize_test
+            SOURCES cli_characterize_test.cc ${PROJECT_SOURCE_DIR}/tools/otslam/cmd_characterize.cc
+            LINK otslam_core otslam_pi CLI11::CLI11)
+if(TARGET otslam_sim)
+  target_link_libraries(cli_characterize_test PRIVATE otslam_sim)
+  target_compile_definitions(cli_characterize_test PRIVATE OTSLAM_HAVE_SIM=1)
+endif()
+
 # Broken input files through the real program: exit code 2 and one clear message each.
 otslam_test(cli_bad_input_test SOURCES cli_bad_input_test.cc LINK otslam_core opencv_imgcodecs)
 target_compile_definitions(cli_bad_input_test PRIVATE OTSLAM_BINARY="${otslam_command}"

@@ -21,6 +21,7 @@ add_executable(otslam
 
   # Robot servers.
   otslam/cmd_robotd.cc
+  otslam/cmd_characterize.cc
 
   # Navigation.
   otslam/navigate_run.cc
@@ -31,7 +32,7 @@ target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)
 otslam_warnings(otslam)
 # Simulator.
 if(TARGET otslam_sim)
-  target_sources(otslam PRIVATE otslam/cmd_fit_motion.cc otslam/cmd_characterize.cc)
+  target_sources(otslam PRIVATE otslam/cmd_fit_motion.cc)
   target_link_libraries(otslam PRIVATE otslam_sim)
   target_compile_definitions(otslam PRIVATE OTSLAM_HAVE_SIM=1)
   target_sources(otslam PRIVATE otslam/cmd_render.cc)

@@ -1,4 +1,5 @@
 // OpenCV VideoCapture as a hal::Camera (declared in cameras.h).
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -44,7 +45,10 @@ class VideoCaptureCamera : public hal::Camera {
 
 hal::Result<std::unique_ptr<hal::Camera>> OpenVideoCaptureCamera(const CameraConfig& config,
                                                                  hal::Clock& clock) {
+  // A missing device is our error to report, not OpenCV's warning on the terminal.
+  const auto log_level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   cv::VideoCapture capture(config.device, cv::CAP_V4L2);
+  cv::utils::logging::setLogLevel(log_level);
   if (!capture.isOpened()) {
     return hal::Status(hal::StatusCode::kUnavailable,
                        "no video capture device /dev/video" + std::to_string(config.device));

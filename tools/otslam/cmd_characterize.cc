@@ -1,36 +1,47 @@
-// `otslam characterize`: the thesis's motion characterisation (section 3.6). With the camera
-// (the default) it photographs the robot's back marker from above before and after each timed
-// primitive and reads the motion from the detections, as the thesis did; with --ground-truth
-// (simulator only) it reads the simulator's true poses instead. Prints the three tables beside
-// the thesis's and, with --out, writes turn.csv, arc.csv and straight.csv.
+// `otslam characterize`: the thesis's motion characterisation (section 3.6). It photographs
+// the robot's back marker from above before and after each timed primitive and reads the
+// motion from the detections, as the thesis did: in the simulator through a simulated overhead
+// camera, on a real robot (--backend pi or remote) through a USB camera on a stand
+// (--overhead-camera N), both by core/motion/overhead_rig.h. With --ground-truth (simulator
+// only) it reads the simulator's true poses instead. Prints the three tables beside the
+// thesis's and, with --out, writes turn.csv, arc.csv and straight.csv.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <numbers>
+#include <string>
 
+#include "core/camera/camera_model.h"
 #include "core/io/atomic_file.h"
-#include "sim/camera_characterization.h"
-#include "sim/fixed_camera.h"
-#include "sim/motion_experiment.h"
-#include "sim/sim_robot.h"
+#include "core/motion/overhead_rig.h"
+#include "hal/pi/cameras.h"
+#include "hal/pi/monotonic_clock.h"
 #include "tools/otslam/commands.h"
+// Simulator.
+#ifdef OTSLAM_HAVE_SIM
+#include "sim/motion_experiment.h"
+#include "sim/overhead_rig.h"
+#include "sim/sim_config.h"
+#endif
 
 namespace otslam::cli {
 namespace {
 
 struct CharacterizeArgs {
   std::string backend = "sim";
-  std::string config = "scenarios/characterize.yaml";
+  std::string config;  // empty: the backend's default (see the option's help)
   std::string out;
   int runs = 10;
   bool ground_truth = false;
+  int overhead_camera = -1;  // /dev/videoN; < 0: none given
+  std::string overhead_calibration;
+  std::string robot_host;        // remote: where robotd runs
+  double marker_size_cm = 10.0;  // the back marker on a real robot
+  motion::FloorMarkerOptions floor;
+  double floor_marker_size_cm = 10.0;
 };
-
-// The simulated rig: a calibrated camera 1.1 m above the floor's centre, image right along the
-// robot's start heading; straight runs start 25 cm before the centre so they stay in view.
-constexpr double kOverheadHeightM = 1.1;
-constexpr double kOverheadPhotoS = 0.1;
-constexpr double kStraightStartM = -0.25;
 
 const char* kYExplanation =
     "Y cm (turn, arc): the back marker's displacement along the robot's start heading. The\n"
@@ -40,72 +51,47 @@ const char* kYExplanation =
     "this symmetric model (equal weight and friction on all four wheels) does not reproduce, so\n"
     "the simulated Y stays small; it is reported beside the thesis's, not fitted.\n";
 
-int Report(const std::array<std::vector<sim::MotionRow>, 3>& tables, const std::string& out) {
+// `robot`: what the tables measured ("simulated", "this robot"), for the column heading.
+int Report(const std::array<std::vector<motion::MotionRow>, 3>& tables, const std::string& robot,
+           const std::string& out) {
   int failures = 0;
-  for (sim::MotionKind kind : sim::kMotionKinds) {
+  for (motion::MotionKind kind : motion::kMotionKinds) {
     const auto& rows = tables[static_cast<int>(kind)];
-    std::printf("%s\n", sim::FormatComparison(kind, rows).c_str());
-    const auto& measured = sim::ThesisMotionTables()[static_cast<int>(kind)].rows;
+    std::printf("%s\n", motion::FormatComparison(kind, rows, robot).c_str());
+    const auto& measured = motion::ThesisMotionTables()[static_cast<int>(kind)].rows;
     for (size_t i = 0; i < rows.size() && i < measured.size(); ++i) {
-      failures += sim::CheckBar(kind, measured[i], rows[i]).ok() ? 0 : 1;
+      failures += motion::CheckBar(kind, measured[i], rows[i]).ok() ? 0 : 1;
     }
   }
   std::printf("bar: %d of 30 rows meet it (mean within max(sd, 2 deg / 1 cm), sd within x2)\n%s",
-              30 - failures, kYExplanation);
+              30 - failures, robot == "simulated" ? kYExplanation : "");
   if (!out.empty()) {
     std::filesystem::create_directories(out);
-    for (sim::MotionKind kind : sim::kMotionKinds) {
+    for (motion::MotionKind kind : motion::kMotionKinds) {
       const auto file =
-          std::filesystem::path(out) / (std::string(sim::MotionKindName(kind)) + ".csv");
-      io::WriteFileAtomically(file, sim::RowsToCsv(tables[static_cast<int>(kind)]));
+          std::filesystem::path(out) / (std::string(motion::MotionKindName(kind)) + ".csv");
+      io::WriteFileAtomically(file, motion::RowsToCsv(tables[static_cast<int>(kind)]));
       std::printf("wrote %s\n", file.string().c_str());
     }
   }
   return kExitOk;
 }
 
-int Characterize(const CharacterizeArgs& args, const Context& context) {
-  auto opened = context.backends.Open(args.backend, {.config = args.config, .settings = {}});
-  if (!opened.ok()) {
-    std::fprintf(stderr, "otslam: characterize: %s\n", opened.status().ToString().c_str());
-    return kExitBadInput;
-  }
-  auto* sim_robot = dynamic_cast<sim::SimRobot*>(opened->get());
-  if (!sim_robot) {
-    std::fprintf(stderr,
-                 "otslam: characterize: backend '%s' has no overhead camera yet (a USB camera "
-                 "behind hal::Camera is open work); only --backend sim runs today\n",
-                 args.backend.c_str());
-    return kExitBadInput;
-  }
-  std::array<std::vector<sim::MotionRow>, 3> tables;
-  if (args.ground_truth) {
-    sim::MotionExperimentOptions options;
-    options.runs = args.runs;
-    for (sim::MotionKind kind : sim::kMotionKinds) {
-      tables[static_cast<int>(kind)] = sim::SimulateMotionTable(sim_robot->model(), kind, options);
-    }
-    std::printf("motion measured on the simulator's ground truth, %d runs per row\n\n", args.runs);
-    return Report(tables, args.out);
-  }
-  const camera::CameraModel overhead_model = camera::ThesisCamera();
-  sim::FixedCamera overhead(*sim_robot,
-                            sim::LookingDown({0.0, 0.0}, kOverheadHeightM, std::numbers::pi / 2),
-                            overhead_model, kOverheadPhotoS);
-  sim::CharacterizationRig rig;
-  rig.robot = sim_robot;
-  rig.overhead = &overhead;
-  rig.overhead_model = overhead_model;
-  rig.reposition = [sim_robot](sim::MotionKind kind) {
-    sim_robot->PlaceRobot({kind == sim::MotionKind::kStraight ? kStraightStartM : 0.0, 0.0, 0.0});
-    return hal::Status::Ok();
-  };
-  sim::CharacterizationOptions options;
-  options.runs = args.runs;
-  options.detector.marker_side_m = sim_robot->model().back_marker.side_m;
-  auto result = sim::RunCameraCharacterization(
-      rig, options, [](sim::MotionKind kind, const sim::MotionRow& row) {
-        std::fprintf(stderr, "\r%s %.1f s done   ", sim::MotionKindName(kind), row.t_s);
+// The overhead camera's floor, for the person checking the rig.
+void PrintFloor(const std::string& camera, const motion::FloorReference& floor,
+                const motion::FloorMarkerOptions& marker) {
+  std::printf(
+      "overhead camera %s: %.3f m above the floor, tilted %.1f deg from straight down (floor "
+      "marker %d seen in %d of %d photos)\n",
+      camera.c_str(), floor.camera_height_m, floor.camera_tilt_rad * 180.0 / std::numbers::pi,
+      marker.id, floor.photos_seen, marker.photos);
+}
+
+int RunRig(const motion::CharacterizationRig& rig, const motion::CharacterizationOptions& options,
+           const motion::FloorReference& floor, const std::string& robot, const std::string& out) {
+  auto result = motion::RunCameraCharacterization(
+      rig, options, [](motion::MotionKind kind, const motion::MotionRow& row) {
+        std::fprintf(stderr, "\r%s %.1f s done   ", motion::MotionKindName(kind), row.t_s);
       });
   std::fprintf(stderr, "\n");
   if (!result.ok()) {
@@ -113,13 +99,148 @@ int Characterize(const CharacterizeArgs& args, const Context& context) {
     return kExitFailed;
   }
   std::printf(
-      "motion measured by detecting the back marker from a camera %.1f m above, %d runs "
-      "per row (%d runs left out: marker not seen)\n\n",
-      kOverheadHeightM, args.runs, result->runs_without_marker);
-  for (sim::MotionKind kind : sim::kMotionKinds) {
-    tables[static_cast<int>(kind)] = result->tables[static_cast<int>(kind)];
+      "motion measured by detecting the back marker from a camera %.2f m above the floor, %d "
+      "runs per row (%d runs left out: marker not seen)\n\n",
+      floor.camera_height_m, options.runs, result->runs_without_marker);
+  return Report(result->tables, robot, out);
+}
+
+#ifdef OTSLAM_HAVE_SIM
+int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot,
+                    motion::CharacterizationOptions options) {
+  if (args.ground_truth) {
+    sim::MotionExperimentOptions experiment;
+    experiment.runs = args.runs;
+    std::array<std::vector<motion::MotionRow>, 3> tables;
+    for (motion::MotionKind kind : motion::kMotionKinds) {
+      tables[static_cast<int>(kind)] = sim::SimulateMotionTable(robot.model(), kind, experiment);
+    }
+    std::printf("motion measured on the simulator's ground truth, %d runs per row\n\n", args.runs);
+    return Report(tables, "simulated", args.out);
   }
-  return Report(tables, args.out);
+  options.detector.marker_side_m = robot.model().back_marker.side_m;
+  sim::SimOverheadOptions rig_options;
+  rig_options.floor = args.floor;
+  auto rig = sim::OpenSimOverheadRig(robot, rig_options, options.detector);
+  if (!rig.ok()) {
+    std::fprintf(stderr, "otslam: characterize: %s\n", rig.status().ToString().c_str());
+    return kExitFailed;
+  }
+  PrintFloor("(simulated)", rig->floor, args.floor);
+  return RunRig(rig->rig, options, rig->floor, "simulated", args.out);
+}
+#endif
+
+// Between runs on a real robot a person puts it back, as in the thesis.
+hal::Status AskForTheStart(motion::MotionKind kind) {
+  std::fprintf(stderr,
+               "\nput the robot back at its start (back marker in view) for the next %s run, "
+               "then press Enter (Ctrl-D stops): ",
+               motion::MotionKindName(kind));
+  std::string line;
+  if (!std::getline(std::cin, line)) {
+    return hal::Status(hal::StatusCode::kStopped, "standard input closed: stopped between runs");
+  }
+  return hal::Status::Ok();
+}
+
+// A real robot under a USB camera: the camera, its calibration and the floor are checked
+// before the robot is opened, so that nothing moves on a rig that cannot measure.
+int CharacterizeWithUsbCamera(const CharacterizeArgs& args, const Context& context,
+                              motion::CharacterizationOptions options) {
+  if (args.ground_truth) {
+    std::fprintf(stderr, "otslam: characterize: --ground-truth is the simulator's only\n");
+    return kExitBadInput;
+  }
+  if (args.overhead_camera < 0) {
+    std::fprintf(stderr,
+                 "otslam: characterize: --backend %s needs --overhead-camera N: the USB camera "
+                 "(/dev/videoN) fixed above the floor, looking down on the robot\n",
+                 args.backend.c_str());
+    return kExitBadInput;
+  }
+  camera::CameraModel model = camera::ThesisCamera();
+  if (args.overhead_calibration.empty()) {
+    std::fprintf(stderr,
+                 "otslam: characterize: no --overhead-calibration: using the thesis's camera "
+                 "(section 3.2); distances are only right for a camera like it (calibrate "
+                 "yours with `otslam calibrate`, docs/calibration.md)\n");
+  } else {
+    model = camera::LoadCameraModel(args.overhead_calibration);
+  }
+  pi::CameraConfig camera_config;
+  camera_config.source = pi::CameraSource::kVideoCapture;
+  camera_config.device = args.overhead_camera;
+  camera_config.width = model.width;
+  camera_config.height = model.height;
+  pi::MonotonicClock camera_clock;
+  auto camera = pi::OpenVideoCaptureCamera(camera_config, camera_clock);
+  if (!camera.ok()) {
+    std::fprintf(stderr, "otslam: characterize: overhead camera: %s (nothing was moved)\n",
+                 camera.status().ToString().c_str());
+    return kExitBadInput;
+  }
+  options.detector.marker_side_m = args.marker_size_cm / 100.0;
+  motion::CharacterizationRig rig;
+  rig.overhead = {camera->get(), model};
+  auto floor = motion::MeasureFloor(rig.overhead, args.floor, options.detector);
+  if (!floor.ok()) {
+    std::fprintf(stderr, "otslam: characterize: %s (nothing was moved)\n",
+                 floor.status().ToString().c_str());
+    return kExitBadInput;
+  }
+  const std::string device = "/dev/video" + std::to_string(args.overhead_camera);
+  PrintFloor(device, *floor, args.floor);
+  rig.T_camera_floor = floor->T_camera_floor;
+  hal::BackendOptions backend_options{.config = args.config, .settings = {}};
+  if (!args.robot_host.empty()) backend_options.settings["host"] = args.robot_host;
+  auto robot = context.backends.Open(args.backend, backend_options);
+  if (!robot.ok()) {
+    std::fprintf(stderr, "otslam: characterize: %s\n", robot.status().ToString().c_str());
+    return kExitBadInput;
+  }
+  rig.robot = robot->get();
+  rig.reposition = AskForTheStart;
+  return RunRig(rig, options, *floor, "this robot", args.out);
+}
+
+int Characterize(const CharacterizeArgs& args, const Context& context) {
+  std::string error;
+  if (!args.floor.IsValid(&error)) {
+    std::fprintf(stderr, "otslam: characterize: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  motion::CharacterizationOptions options;
+  options.runs = args.runs;
+  if (args.floor.id == options.marker_id) {
+    std::fprintf(stderr,
+                 "otslam: characterize: the floor marker must not be marker %d, the robot's "
+                 "back marker\n",
+                 options.marker_id);
+    return kExitBadInput;
+  }
+  const std::vector<std::string> backends = context.backends.Names();
+  if (std::find(backends.begin(), backends.end(), args.backend) == backends.end()) {
+    std::fprintf(stderr,
+                 "otslam: characterize: no backend '%s' in this build (`otslam backends`)\n",
+                 args.backend.c_str());
+    return kExitBadInput;
+  }
+  if (args.backend != "sim") return CharacterizeWithUsbCamera(args, context, options);
+#ifdef OTSLAM_HAVE_SIM
+  if (args.overhead_camera >= 0 || !args.overhead_calibration.empty()) {
+    std::fprintf(stderr,
+                 "otslam: characterize: --overhead-camera and --overhead-calibration are for a "
+                 "real robot; the simulator brings its own overhead camera\n");
+    return kExitBadInput;
+  }
+  auto robot = sim::OpenSimRobot(
+      sim::LoadSimConfig(args.config.empty() ? "scenarios/characterize.yaml" : args.config));
+  return CharacterizeSim(args, *robot, options);
+#else
+  std::fprintf(stderr, "otslam: characterize: this build has no simulator\n");
+  return kExitBadInput;
+#endif
 }
 
 }  // namespace
@@ -129,17 +250,40 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
   CLI::App* sub = app.add_subcommand(
       "characterize",
       "Repeat the thesis's motion characterisation (Tables 3.3-3.5): marker on the robot's back, "
-      "a camera above, 10 runs of each duration 0.1..1.0 s for turn, arc and straight");
+      "a camera above (simulated, or a USB camera with --overhead-camera), 10 runs of each "
+      "duration 0.1..1.0 s for turn, arc and straight");
   sub->add_option("--backend", args->backend, "Robot backend")->capture_default_str();
-  sub->add_option("--config", args->config, "The backend's config (sim: a scenario file)")
-      ->capture_default_str();
+  sub->add_option("--config", args->config,
+                  "The backend's config (sim: a scenario file, default "
+                  "scenarios/characterize.yaml; pi: the pin file, default the K0073's pins)");
   sub->add_option("--out", args->out, "Write turn.csv, arc.csv and straight.csv here");
   sub->add_option("--runs", args->runs, "Runs per duration")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
   sub->add_flag("--ground-truth", args->ground_truth,
                 "Simulator only: read the true poses instead of detecting the marker");
+  sub->add_option("--overhead-camera", args->overhead_camera,
+                  "Real robot: the USB camera above the floor, /dev/videoN")
+      ->check(CLI::Range(0, 255));
+  sub->add_option("--robot", args->robot_host, "remote: the host robotd runs on (127.0.0.1)");
+  sub->add_option("--overhead-calibration", args->overhead_calibration,
+                  "Real robot: that camera's calibration (`otslam calibrate`; default: the "
+                  "thesis's camera)");
+  sub->add_option("--marker-size", args->marker_size_cm,
+                  "Real robot: the back marker's printed side, cm (the simulator's is in its "
+                  "robot model)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
+  sub->add_option("--floor-marker", args->floor.id,
+                  "The marker lying flat on the floor in the camera's view, off the robot's path: "
+                  "it tells the camera where the floor is")
+      ->capture_default_str();
+  sub->add_option("--floor-marker-size", args->floor_marker_size_cm,
+                  "The floor marker's printed side, cm")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
   sub->callback([&context, args] {
+    args->floor.side_m = args->floor_marker_size_cm / 100.0;
     context.action = [&context, args] { return Characterize(*args, context); };
   });
 }

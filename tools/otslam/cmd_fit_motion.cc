@@ -25,12 +25,12 @@ int PrintTables(const sim::RobotModel& model, int runs, std::uint64_t seed) {
   sim::MotionExperimentOptions options;
   options.runs = runs;
   options.seed = seed;
-  for (sim::MotionKind kind : sim::kMotionKinds) {
+  for (motion::MotionKind kind : motion::kMotionKinds) {
     const auto rows = sim::SimulateMotionTable(model, kind, options);
-    std::printf("%s\n", sim::FormatComparison(kind, rows).c_str());
-    const auto& measured = sim::ThesisMotionTables()[static_cast<int>(kind)].rows;
+    std::printf("%s\n", motion::FormatComparison(kind, rows, "simulated").c_str());
+    const auto& measured = motion::ThesisMotionTables()[static_cast<int>(kind)].rows;
     for (size_t i = 0; i < rows.size(); ++i) {
-      failures += sim::CheckBar(kind, measured[i], rows[i]).ok() ? 0 : 1;
+      failures += motion::CheckBar(kind, measured[i], rows[i]).ok() ? 0 : 1;
     }
   }
   return failures;
@@ -68,7 +68,8 @@ void AddFitMotionCommand(CLI::App& app, Context& context) {
       if (!args->out.empty()) {
         const std::string header =
             "Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's\n"
-            "timing tables (Tables 3.3-3.5, sim/data/thesis_motion_tables.csv) and its battery\n"
+            "timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its "
+            "battery\n"
             "observation, starting from " +
             args->model + ". Fields: robots/README.md.\n" + "Bar with " +
             std::to_string(args->runs) + " runs per row: " + std::to_string(30 - failures) +

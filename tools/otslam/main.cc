@@ -39,8 +39,8 @@ int Main(int argc, char** argv) {
   // Simulator: motion characterisation and fitting.
 #ifdef OTSLAM_HAVE_SIM
   AddFitMotionCommand(app, context);
-  AddCharacterizeCommand(app, context);
 #endif
+  AddCharacterizeCommand(app, context);  // also on a real robot with a USB camera
 
   // Mission: scenario runs.
   AddRunCommand(app, context);

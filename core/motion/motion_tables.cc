@@ -1,4 +1,4 @@
-#include "sim/motion_tables.h"
+#include "core/motion/motion_tables.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,7 @@
 
 #include "core/io/input_error.h"
 
-namespace otslam::sim {
+namespace otslam::motion {
 
 extern const char* const kThesisMotionTablesCsv;
 
@@ -93,7 +93,7 @@ std::array<MotionTable, 3> ParseMotionTablesCsv(const std::string& text,
 
 const std::array<MotionTable, 3>& ThesisMotionTables() {
   static const std::array<MotionTable, 3> tables =
-      ParseMotionTablesCsv(kThesisMotionTablesCsv, "sim/data/thesis_motion_tables.csv");
+      ParseMotionTablesCsv(kThesisMotionTablesCsv, "core/motion/data/thesis_motion_tables.csv");
   return tables;
 }
 
@@ -123,17 +123,19 @@ std::string RowsToCsv(const std::vector<MotionRow>& rows) {
   return out;
 }
 
-std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& simulated) {
+std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& reproduced,
+                             const std::string& reproduced_by) {
   const MotionTable& measured = ThesisMotionTables()[static_cast<int>(kind)];
   static const char* kTitles[] = {"Table 3.3, turn in place (Giro)",
                                   "Table 3.4, arc turn (Avance-Giro)",
                                   "Table 3.5, straight (Avance)"};
   const bool straight = kind == MotionKind::kStraight;
-  std::string out = std::string(kTitles[static_cast<int>(kind)]) + ": simulated | measured\n";
+  std::string out =
+      std::string(kTitles[static_cast<int>(kind)]) + ": " + reproduced_by + " | measured\n";
   out += straight ? "  t(s) |   deg    sd |   cm    sd || thesis cm    sd | bar\n"
                   : "  t(s) |   deg    sd |  Y cm    sd || thesis deg    sd  Y cm    sd | bar\n";
   char line[200];
-  for (const MotionRow& s : simulated) {
+  for (const MotionRow& s : reproduced) {
     const MotionRow* m = nullptr;
     for (const MotionRow& row : measured.rows) {
       if (std::abs(row.t_s - s.t_s) < 1e-9) m = &row;
@@ -161,4 +163,4 @@ std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& simu
   return out;
 }
 
-}  // namespace otslam::sim
+}  // namespace otslam::motion

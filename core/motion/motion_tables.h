@@ -1,7 +1,8 @@
-// The thesis's measured timing tables (Tables 3.3, 3.4, 3.5; sim/data/thesis_motion_tables.csv
-// holds them with their source) and the bar the simulator is held to: for every row the
-// simulated mean within the measured sd (or 2 degrees / 1 cm, whichever is larger) and the
-// simulated sd within a factor of 2 of the measured one.
+// The thesis's measured timing tables (Tables 3.3, 3.4, 3.5; core/motion/data/
+// thesis_motion_tables.csv holds them with their source) and the bar a reproduction is held to:
+// for every row the reproduced mean within the measured sd (or 2 degrees / 1 cm, whichever is
+// larger) and the reproduced sd within a factor of 2 of the measured one. The simulator's runs
+// and the overhead camera's measurements of the real robot are both read against it.
 #pragma once
 
 #include <array>
@@ -11,7 +12,7 @@
 
 #include "hal/drive.h"
 
-namespace otslam::sim {
+namespace otslam::motion {
 
 enum class MotionKind { kTurn = 0, kArc = 1, kStraight = 2 };
 inline constexpr std::array<MotionKind, 3> kMotionKinds = {MotionKind::kTurn, MotionKind::kArc,
@@ -58,7 +59,9 @@ BarVerdict CheckBar(MotionKind kind, const MotionRow& measured, const MotionRow&
 
 // CSV with the header t_s,deg_mean,deg_sd,cm_mean,cm_sd (what characterize writes).
 std::string RowsToCsv(const std::vector<MotionRow>& rows);
-// The table in the thesis's form, simulated beside measured, with the bar's verdict per row.
-std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& simulated);
+// The table in the thesis's form, reproduced beside measured, with the bar's verdict per row;
+// `reproduced_by` heads the reproduced columns ("simulated", "this robot").
+std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& reproduced,
+                             const std::string& reproduced_by);
 
-}  // namespace otslam::sim
+}  // namespace otslam::motion

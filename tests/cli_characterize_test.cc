@@ -1,0 +1,134 @@
+// `otslam characterize` on a real robot, on a machine without one: the command's own code
+// (tools/otslam/cmd_characterize.cc) with the real `pi` backend behind a counter, so a test can
+// tell that a rig which cannot measure (no camera at /dev/videoN, a bad calibration, a bad
+// option) stops with exit code 2 and a message naming what is wrong before the robot is ever
+// opened: nothing moves. The rig's measuring itself is tested on the simulator
+// (sim/overhead_rig_test.cc).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/io/input_error.h"
+#include "hal/pi/pi_robot.h"
+#include "tools/otslam/commands.h"
+#if OTSLAM_HAVE_SIM
+#include "sim/sim_config.h"
+#endif
+
+namespace otslam::cli {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string errors;  // what the command wrote to stderr
+  int robots_opened = 0;
+};
+
+// A device number no machine running the tests has.
+constexpr int kNoSuchCamera = 97;
+
+Outcome Characterize(const std::vector<std::string>& args) {
+  Outcome outcome;
+  Context context;
+  context.backends.Register("pi", "the real pi backend, counted",
+                            [&outcome](const hal::BackendOptions& options) {
+                              ++outcome.robots_opened;
+                              return pi::OpenPiRobot(options);
+                            });
+#if OTSLAM_HAVE_SIM
+  context.backends.Register("sim", "the simulator", sim::OpenSimBackend);
+#endif
+  CLI::App app;
+  AddCharacterizeCommand(app, context);
+  std::vector<std::string> argv = {"characterize"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::reverse(argv.begin(), argv.end());  // CLI11 takes them last first
+  ::testing::internal::CaptureStderr();
+  try {
+    app.parse(argv);
+    outcome.exit_code = context.action();
+  } catch (const CLI::ParseError& e) {
+    outcome.exit_code = kExitBadInput;
+    std::fprintf(stderr, "%s\n", e.what());
+  }
+  outcome.errors = ::testing::internal::GetCapturedStderr();
+  return outcome;
+}
+
+TEST(CharacterizeOnARealRobot, NoCameraAtTheDeviceStopsBeforeTheRobotIsOpened) {
+  const std::string device = "/dev/video" + std::to_string(kNoSuchCamera);
+  ASSERT_FALSE(std::filesystem::exists(device));
+  const Outcome out =
+      Characterize({"--backend", "pi", "--overhead-camera", std::to_string(kNoSuchCamera)});
+  EXPECT_EQ(out.exit_code, kExitBadInput);
+  EXPECT_THAT(out.errors, HasSubstr("otslam: characterize: overhead camera: unavailable: no video "
+                                    "capture device " +
+                                    device + " (nothing was moved)"));
+  // Without a calibration file it says which one it uses and why that matters.
+  EXPECT_THAT(out.errors, HasSubstr("no --overhead-calibration: using the thesis's camera"));
+  // OpenCV's own warning about the device is not shown.
+  EXPECT_THAT(out.errors, Not(HasSubstr("VIDEOIO")));
+  EXPECT_EQ(out.robots_opened, 0);
+}
+
+TEST(CharacterizeOnARealRobot, WithoutAnOverheadCameraSaysWhatItNeeds) {
+  const Outcome out = Characterize({"--backend", "pi"});
+  EXPECT_EQ(out.exit_code, kExitBadInput);
+  EXPECT_THAT(out.errors, HasSubstr("--backend pi needs --overhead-camera N: the USB camera "
+                                    "(/dev/videoN) fixed above the floor"));
+  EXPECT_EQ(out.robots_opened, 0);
+}
+
+TEST(CharacterizeOnARealRobot, ABadCalibrationFileIsNamed) {
+  const std::string file = OTSLAM_SOURCE_DIR "/README.md";  // not a calibration
+  try {
+    const Outcome out =
+        Characterize({"--backend", "pi", "--overhead-camera", std::to_string(kNoSuchCamera),
+                      "--overhead-calibration", file});
+    FAIL() << "no error; exit " << out.exit_code << ": " << out.errors;
+  } catch (const io::InputError& e) {
+    // main() prints it and exits 2 (tests/cli_bad_input_test.cc checks that mapping).
+    EXPECT_THAT(e.what(), HasSubstr(file));
+  }
+}
+
+TEST(CharacterizeOnARealRobot, OptionsThatCannotWorkAreRefused) {
+  const std::string camera = std::to_string(kNoSuchCamera);
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const Case cases[] = {
+    {{"--backend", "pi", "--overhead-camera", camera, "--ground-truth"},
+     "--ground-truth is the simulator's only"},
+    {{"--backend", "pi", "--overhead-camera", camera, "--floor-marker", "1"},
+     "the floor marker must not be marker 1, the robot's back marker"},
+    {{"--backend", "pi", "--overhead-camera", camera, "--floor-marker", "9"},
+     "floor marker ID 9: the printable markers are 1 to 4"},
+    {{"--backend", "pi", "--overhead-camera", "-1"}, "--overhead-camera"},
+    {{"--backend", "pi", "--overhead-camera", camera, "--floor-marker-size", "0"},
+     "--floor-marker-size"},
+    {{"--backend", "lego", "--overhead-camera", camera}, "no backend 'lego' in this build"},
+#if OTSLAM_HAVE_SIM
+    {{"--backend", "sim", "--overhead-camera", camera},
+     "--overhead-camera and --overhead-calibration are for a real robot"},
+#endif
+  };
+  for (const Case& c : cases) {
+    const Outcome out = Characterize(c.args);
+    EXPECT_EQ(out.exit_code, kExitBadInput) << c.message;
+    EXPECT_THAT(out.errors, HasSubstr(c.message));
+    EXPECT_EQ(out.robots_opened, 0) << c.message;
+  }
+}
+
+}  // namespace
+}  // namespace otslam::cli
