@@ -30,7 +30,11 @@ namespace otslam::cli {
 namespace {
 
 struct CharacterizeArgs {
+#ifdef OTSLAM_HAVE_SIM
   std::string backend = "sim";
+#else
+  std::string backend = "pi";  // the robot's own build has no simulator
+#endif
   std::string config;  // empty: the backend's default (see the option's help)
   std::string out;
   int runs = 10;
