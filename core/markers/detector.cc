@@ -161,7 +161,7 @@ std::optional<RefinedMarker> Refine(const cv::Mat& grey, const UndistortionGrid&
   if (!h) return std::nullopt;
   out.model_to_xy = *h;
   const std::optional<InteriorTriangle> triangle =
-      FindInteriorTriangle(grey, grid.camera(), *h, out.side_px, SquareInteriorOptions{});
+      FindInteriorTriangle(grey, grid.camera(), *h, SquareInteriorOptions{});
   if (!triangle) return std::nullopt;
   // The triangle's third vertex sits on the square's centre.
   if ((triangle->vertices[0] - kModelCentre).norm() > options.max_vertex_offset * kModelSide) {

@@ -37,8 +37,10 @@ struct DetectorOptions {
   // Threshold tiles, in pixels of the search image; each threshold looks at 3x3 tiles.
   int tile_px = 4;
   // Grey levels (0..255) a tile neighbourhood must span to set its own threshold; flatter tiles
-  // take the threshold of their nearest neighbour that has it.
-  int min_contrast = 24;
+  // take the threshold of their nearest neighbour that has it. Ink on paper spans about 90 grey
+  // levels even at 40 % light; 40 keeps most of a textured floor's speckle out of the contour
+  // search (which it slowed by half at 24) while a marker at a sixth of full light still passes.
+  int min_contrast = 40;
   // Shortest side of the black square, full-resolution pixels.
   double min_side_px = 12.0;
   // Square corners must lie at least this far inside the image, full-resolution pixels.

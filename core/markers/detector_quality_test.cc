@@ -1,8 +1,6 @@
 // The quality bars on rendered photos (tests/support/detector_quality.h), with counts
 // small enough for ctest under ASan; bench/detector_bench --quality runs the same sweeps with the
 // full counts (200 frames of six markers, 200 clutter photos, 200 poses per distance).
-// Not here yet because the detector does not meet it (see README): the detection rate of 99.5 %
-// for markers of 40 px and more (measured 98.9 % on 282 markers).
 #include "tests/support/detector_quality.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +12,14 @@ const camera::CameraModel kCamera = camera::ThesisCamera();
 
 TEST(DetectorQuality, NoFalsePositiveOnClutter) {
   EXPECT_EQ(test_support::ClutterFalsePositives(kCamera, 40, 23), 0);
+}
+
+TEST(DetectorQuality, DetectionRateFortyPixelsAndMoreTiltsToSixtyDegrees) {
+  const auto sweep = test_support::DetectionSweep(kCamera, 10, -1.0, 27);
+  ASSERT_GT(sweep.markers, 40);
+  EXPECT_GE(sweep.detected, 0.995 * sweep.markers) << sweep.detected << " of " << sweep.markers;
+  EXPECT_EQ(sweep.wrong_ids, 0);
+  EXPECT_EQ(sweep.false_positives, 0);
 }
 
 TEST(DetectorQuality, PointErrorAtNoiseSigmaTwo) {

@@ -172,7 +172,9 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
         residual = candidate;
         cost = candidate.squaredNorm();
         lambda = std::max(lambda * 0.1, 1e-9);
-        improved = gain > 1e-14 * std::max(cost, 1e-12);
+        // A step that gains less than 1e-8 of the cost moves the pose by far less than the
+        // points' noise can tell: converged.
+        improved = gain > 1e-8 * std::max(cost, 1e-12);
         break;
       }
       lambda *= 10.0;

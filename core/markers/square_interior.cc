@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -82,14 +83,13 @@ std::optional<std::array<Eigen::Vector2d, 3>> StraightenedTriangle(
 std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
                                                      const camera::CameraModel& camera,
                                                      const Eigen::Matrix3d& model_to_xy,
-                                                     double side_px,
                                                      const SquareInteriorOptions& options) {
   auto pixel_of_model = [&](const Eigen::Vector2d& m) {
     const Eigen::Vector3d ray = model_to_xy * m.homogeneous();
     return camera.Project(ray / ray.z());
   };
-  const int n =
-      std::clamp(static_cast<int>(std::lround(side_px)), options.min_samples, options.max_samples);
+  assert(options.samples >= 16);
+  const int n = options.samples;
   const double unit = kModelSide / n;  // model units per sample
 
   // Pixel positions exactly every kStep samples, bilinear in between (the lens is smooth).
@@ -101,11 +101,11 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
       node[r * nodes + c] = pixel_of_model({(c * kStep + 0.5) * unit, (r * kStep + 0.5) * unit});
     }
   }
-  cv::Mat patch(n, n, CV_8UC1);
+  cv::Mat map(n, n, CV_32FC2);
   for (int j = 0; j < n; ++j) {
     const int r = std::min(j / kStep, nodes - 2);
     const double fy = (j - r * kStep) / static_cast<double>(kStep);
-    uint8_t* out = patch.ptr<uint8_t>(j);
+    cv::Vec2f* out = map.ptr<cv::Vec2f>(j);
     for (int i = 0; i < n; ++i) {
       const int c = std::min(i / kStep, nodes - 2);
       const double fx = (i - c * kStep) / static_cast<double>(kStep);
@@ -113,15 +113,21 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
       const Eigen::Vector2d* n1 = n0 + nodes;
       const Eigen::Vector2d p =
           (1.0 - fy) * ((1.0 - fx) * n0[0] + fx * n0[1]) + fy * ((1.0 - fx) * n1[0] + fx * n1[1]);
-      out[i] = static_cast<uint8_t>(std::lround(SampleClamped(grey, p)));
+      out[i] = cv::Vec2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
   }
+  cv::Mat patch;
+  cv::remap(grey, patch, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 
   // Ink: a low percentile of the patch (the triangle covers under a fifth of it). Paper: the
   // median of the quiet zone just outside the square.
-  std::vector<uint8_t> values(patch.begin<uint8_t>(), patch.end<uint8_t>());
-  std::nth_element(values.begin(), values.begin() + values.size() * 3 / 10, values.end());
-  const double ink = values[values.size() * 3 / 10];
+  int histogram[256] = {};
+  for (int j = 0; j < n; ++j) {
+    const uint8_t* row = patch.ptr<uint8_t>(j);
+    for (int i = 0; i < n; ++i) ++histogram[row[i]];
+  }
+  int ink = 0;
+  for (int count = 0; ink < 255 && (count += histogram[ink]) < n * n * 3 / 10;) ++ink;
   std::vector<double> paper;
   constexpr int kPerSide = 8;
   const double out_by = 0.12 * kModelSide;

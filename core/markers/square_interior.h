@@ -17,8 +17,11 @@
 namespace otslam::markers {
 
 struct SquareInteriorOptions {
-  int min_samples = 48;  // the patch has clamp(side in pixels, min, max) samples across
-  int max_samples = 64;
+  // Samples across the resampled square: finer than the pixels up to 64 px, so that a 40 px
+  // marker's triangle outline has enough points to fit its sides to (at 48 a few tilted 40 px
+  // markers were missed); coarser above, where the triangle is big and the label points come
+  // from the square's sides anyway.
+  int samples = 64;
   // The patch's outer band left out of the search, fraction of the side: the quiet zone's light
   // bleeds this far in through blur at 40 px. No triangle vertex of Table 2.1 is this close to
   // an edge (the nearest, marker 1's (145, 18), is at 7 %).
@@ -37,12 +40,11 @@ struct InteriorTriangle {
 };
 
 // `model_to_xy` maps model coordinates (x, y in 0..255, homogeneous) to undistorted normalised
-// image coordinates of `camera`; `side_px` is the square's mean side in pixels. Nullopt when the
-// square's interior holds no light region or the quiet zone is not lighter than the ink.
+// image coordinates of `camera`. Nullopt when the square's interior holds no light region or
+// the quiet zone is not lighter than the ink.
 std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
                                                      const camera::CameraModel& camera,
                                                      const Eigen::Matrix3d& model_to_xy,
-                                                     double side_px,
                                                      const SquareInteriorOptions& options);
 
 }  // namespace otslam::markers

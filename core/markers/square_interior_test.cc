@@ -40,7 +40,7 @@ TEST(SquareInterior, FindsEachMarkersTriangleSmallAndTilted) {
       const auto scene = OneMarker(camera, test_support::OrderTypeArt(id), distance, tilt);
       const auto& truth = scene.markers[0];
       const auto found = FindInteriorTriangle(scene.image, camera, TrueModelToXy(camera, truth),
-                                              truth.side_px, SquareInteriorOptions{});
+                                              SquareInteriorOptions{});
       ASSERT_TRUE(found.has_value()) << "marker " << id << " at " << distance << " m";
       const ModelPoints& model = MarkerModelPoints(id);
       const Eigen::Vector2d centre(kModelSide / 2, kModelSide / 2);
@@ -68,14 +68,13 @@ TEST(SquareInterior, ADiscIsNoTriangleAndAPlainSquareHasNone) {
   cv::rectangle(art.bitmap, square, cv::Scalar(0), cv::FILLED);
   const auto plain = OneMarker(camera, art, 0.6, 0.3);
   EXPECT_FALSE(FindInteriorTriangle(plain.image, camera, TrueModelToXy(camera, plain.markers[0]),
-                                    plain.markers[0].side_px, SquareInteriorOptions{})
+                                    SquareInteriorOptions{})
                    .has_value());
   cv::circle(art.bitmap, (square.tl() + square.br()) / 2 + cv::Point(0, square.height / 6),
              square.width / 6, cv::Scalar(255), cv::FILLED);
   const auto disc = OneMarker(camera, art, 0.6, 0.3);
-  const auto found =
-      FindInteriorTriangle(disc.image, camera, TrueModelToXy(camera, disc.markers[0]),
-                           disc.markers[0].side_px, SquareInteriorOptions{});
+  const auto found = FindInteriorTriangle(
+      disc.image, camera, TrueModelToXy(camera, disc.markers[0]), SquareInteriorOptions{});
   ASSERT_TRUE(found.has_value());
   // A disc fills far more than the triangle through three points of its rim.
   EXPECT_GT(found->outline_area / found->area, 1.5);
