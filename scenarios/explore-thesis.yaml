@@ -33,8 +33,9 @@ evasion:
 # with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
 verify: {max_per_stop: 2}
 
-# Ultrasonic check (state C_c; section 9): evade below 30 cm.
-ultrasonic: {threshold_m: 0.30, before_every_advance: true}
+# Ultrasonic check (state C_c; section 9): evade below 30 cm. Ours: below back_off_m, reverse
+# to it before an evasion's arcs; a lateral adjust steps only as far as the ultrasonic allows.
+ultrasonic: {threshold_m: 0.30, before_every_advance: true, back_off_m: 0.12}
 
 # Advance (section 4.2.1): the longest step of Table 3.5 that stops short of the evasion
 # distance, at most 0.5 s; 0.3 s when no wall marker is in view.
@@ -49,10 +50,10 @@ turn:
   table_deg: [[0.1, 8.41], [0.2, 20.72], [0.3, 37.06], [0.4, 51.11], [0.5, 70.00],
               [0.6, 90.19], [0.7, 105.96], [0.8, 110.65], [0.9, 129.88], [1.0, 148.88]]
 
-# Matching a detection to the last localised photo's markers (chaining, eq. 3.5-3.6) and to
-# the origin (eq. 3.4), by the predicted global position and, loosely, heading. Ours: the
-# thesis does not say.
-localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45}
+# Matching a detection to a recent localised photo's markers (chaining, eq. 3.5-3.6; any of the
+# last chain_photos, those anchored on a marker fix first) and to the origin (eq. 3.4), by the
+# predicted global position and, loosely, heading. Ours: the thesis does not say.
+localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8}
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena; budgets.
 end: {loop_evasions: 4, max_photos: 150, max_seconds: 600}

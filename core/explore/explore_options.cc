@@ -35,12 +35,15 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
          Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
+         Check(ultrasonic_back_off_m >= 0.0 && ultrasonic_back_off_m < ultrasonic_threshold_m,
+               "ultrasonic.back_off_m must be within [0, threshold_m)", error) &&
          Check(advance_max_s > 0.0 && advance_blind_s > 0.0, "advance needs positive step times",
                error) &&
          Check(match_gate_m > 0.0 && origin_gate_m > 0.0, "localise gates must be positive",
                error) &&
          Check(heading_gate_rad > 0.0 && heading_gate_rad <= M_PI,
                "localise.heading_gate_deg must be in (0, 180]", error) &&
+         Check(chain_photos >= 1, "localise.chain_photos must be at least 1", error) &&
          Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0,
                "end needs loop_evasions >= 1, max_photos >= 1 and max_seconds > 0", error);
 }
@@ -92,8 +95,9 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
   }
   if (auto f = config.Optional("ultrasonic")) {
-    f->ExpectOnlyKeys({"threshold_m", "before_every_advance"});
+    f->ExpectOnlyKeys({"threshold_m", "before_every_advance", "back_off_m"});
     o.ultrasonic_threshold_m = f->PositiveNumberOr("threshold_m", o.ultrasonic_threshold_m);
+    o.ultrasonic_back_off_m = f->NonNegativeNumberOr("back_off_m", o.ultrasonic_back_off_m);
     o.ultrasonic_before_every_advance =
         f->BoolOr("before_every_advance", o.ultrasonic_before_every_advance);
   }
@@ -108,11 +112,12 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto t = f->Optional("table_deg")) o.turn_table = ReadMotionTable(*t, kDeg);
   }
   if (auto f = config.Optional("localise")) {
-    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg"});
+    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
     if (auto gate = f->Optional("heading_gate_deg"))
       o.heading_gate_rad = gate->Number(1, 180) * kDeg;
+    if (auto n = f->Optional("chain_photos")) o.chain_photos = n->Integer(1, 100);
   }
   if (auto f = config.Optional("end")) {
     f->ExpectOnlyKeys({"loop_evasions", "max_photos", "max_seconds"});

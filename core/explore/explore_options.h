@@ -47,6 +47,10 @@ struct ExploreOptions {
   // Ultrasonic check (section 3.5.3, state C_c; section 9).
   double ultrasonic_threshold_m = 0.30;
   bool ultrasonic_before_every_advance = true;
+  // Ours, not the thesis's: nearer than this, the robot reverses to this distance before it
+  // turns (an arc's outer front corner sweeps about 7 cm ahead of the bumper), and it never
+  // drives forward in a lateral adjust without the ultrasonic clearing the step.
+  double ultrasonic_back_off_m = 0.12;
 
   // Advance (section 4.2.1): the longest tabulated step that stops short of the evasion
   // distance, at most `advance_max_s`; `advance_blind_s` when no wall marker is in view.
@@ -55,14 +59,19 @@ struct ExploreOptions {
   double advance_max_s = 0.5;
   double advance_blind_s = 0.3;
 
-  // Localisation: how far a detection's predicted global position may lie from the marker it
-  // is matched with in the previous photo (chaining) or from the origin, and how far the pose it
-  // implies may turn from dead reckoning's heading. The heading gate is loose (timed turns vary
-  // by a few degrees, evasions by more) but rejects the corner confusion: two wall markers the
-  // same distance from a corner put the robot at nearly the same place, a quarter turn apart.
+  // Localisation: how far the robot's position found through a marker may lie from where dead
+  // reckoning puts it, when the marker is matched with one in a recent photo (chaining) or with
+  // the origin; and how far its heading may turn from dead reckoning's. The heading gate is loose
+  // (timed turns vary by a few degrees, evasions by up to about 20) but rejects the corner
+  // confusion: two wall markers the same distance from a corner put the robot at nearly the
+  // same place, a quarter turn apart.
   double match_gate_m = 0.15;
   double origin_gate_m = 0.25;
   double heading_gate_rad = 45.0 * M_PI / 180.0;
+  // Chaining (eq. 3.5-3.6) may go through any of this many recent localised photos, not only
+  // the last: after an evasion, the look photos before the turn share markers with the photos
+  // after it, and a photo placed by dead reckoning alone is not a good base to chain from.
+  int chain_photos = 8;
 
   // End condition: the loop is closed when the origin is seen again after this many evasions;
   // or a budget is spent.

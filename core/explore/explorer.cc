@@ -207,10 +207,15 @@ bool Explorer::Verify(const PhotoRecord& photo, const std::vector<size_t>& detec
   return PanTo(photo.pan_rad, "camera pan back");
 }
 
-bool Explorer::CheckRange(Facts& facts) {
+bool Explorer::MeasureRange(const char* why, std::optional<double>* distance_m) {
   hal::Result<hal::RangeReading> reading = robot_.range().Measure();
-  if (!reading.ok()) return Fail("ultrasonic check", reading.status());
-  range_m_ = reading->distance_m;
+  if (!reading.ok()) return Fail(why, reading.status());
+  *distance_m = reading->distance_m;
+  return true;
+}
+
+bool Explorer::CheckRange(Facts& facts) {
+  if (!MeasureRange("ultrasonic check", &range_m_)) return false;
   facts.range_too_close = range_m_ && *range_m_ < options_.ultrasonic_threshold_m;
   if (facts.range_too_close) LOG_INFO("explore: ultrasonic " << *range_m_ << " m: too close");
   return true;
@@ -289,77 +294,111 @@ std::optional<Eigen::Isometry3d> Explorer::PredictedCamera(double pan_rad) const
   return localise::CameraPose(*predicted_base_, options_.camera_mount, pan_rad);
 }
 
-void Explorer::Localise(PhotoRecord& photo) {
-  const localise::CameraMount& mount = options_.camera_mount;
-  if (!T_map_origin_ && photo.reference) {
-    // The first reference marker ever chosen is the map's origin.
-    T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
-                                           mount, photo.pan_rad);
-    LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
+std::optional<double> Explorer::Miss(const Eigen::Isometry3d& T_map_camera, double pan_rad) const {
+  if (!predicted_base_) return 0.0;
+  const geometry::Pose2 base = localise::BasePose(T_map_camera, options_.camera_mount, pan_rad);
+  if (std::abs(geometry::WrapAngle(base.yaw - predicted_base_->yaw)) > options_.heading_gate_rad) {
+    return std::nullopt;
   }
-  photo.source = PoseSource::kNone;
-  // A candidate pose is accepted when it puts the robot within the gate of where dead reckoning
-  // says it is, and turned from its heading by less than the (loose) heading gate.
-  const auto miss = [&](const Eigen::Isometry3d& T_map_camera) {
-    if (!predicted_base_) return 0.0;
-    const geometry::Pose2 base = localise::BasePose(T_map_camera, mount, photo.pan_rad);
-    if (std::abs(geometry::WrapAngle(base.yaw - predicted_base_->yaw)) > options_.heading_gate_rad)
-      return std::numeric_limits<double>::infinity();
-    return std::hypot(base.x - predicted_base_->x, base.y - predicted_base_->y);
-  };
-  if (T_map_origin_) {
-    // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
-    // the origin) only the reference can.
-    double best = options_.origin_gate_m;
-    for (size_t i = 0; i < photo.detections.size(); ++i) {
-      const markers::MarkerDetection& d = photo.detections[i];
-      if (d.id != options_.reference.wall_marker_id) continue;
-      if (!predicted_base_ && photo.reference != i) continue;
-      const Eigen::Isometry3d candidate =
-          localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
-      const double m = miss(candidate);
-      if (m < best) {
-        best = m;
-        photo.source = PoseSource::kOrigin;
-        photo.T_map_camera = candidate;
-      }
+  return std::hypot(base.x - predicted_base_->x, base.y - predicted_base_->y);
+}
+
+bool Explorer::FindOrigin(PhotoRecord& photo) const {
+  if (!T_map_origin_) return false;
+  // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
+  // the origin) only the reference can.
+  double best = options_.origin_gate_m;
+  bool found = false;
+  for (size_t i = 0; i < photo.detections.size(); ++i) {
+    const markers::MarkerDetection& d = photo.detections[i];
+    if (d.id != options_.reference.wall_marker_id) continue;
+    if (!predicted_base_ && photo.reference != i) continue;
+    const Eigen::Isometry3d candidate =
+        localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
+    const std::optional<double> miss = Miss(candidate, photo.pan_rad);
+    if (miss && *miss < best) {
+      best = *miss;
+      photo.T_map_camera = candidate;
+      found = true;
     }
   }
-  if (photo.source == PoseSource::kNone && last_localised_ && predicted_base_) {
-    // Eq. 3.5-3.6 through the marker pairing (same ID) that best agrees with dead reckoning.
+  return found;
+}
+
+bool Explorer::FindChain(PhotoRecord& photo) const {
+  if (!predicted_base_) return false;
+  // Eq. 3.5-3.6 through the marker pairing (same ID) with a recent photo that best agrees with
+  // dead reckoning; a pairing with an anchored photo first, for a chain from a predicted pose
+  // only fixes that pose's error in place.
+  for (const bool anchored : {true, false}) {
     double best = options_.match_gate_m;
-    for (const markers::MarkerDetection& now : photo.detections) {
-      for (const markers::MarkerDetection& before : last_localised_->detections) {
-        if (before.id != now.id) continue;
-        const Eigen::Isometry3d candidate = localise::ChainThroughMarker(
-            last_localised_->T_map_camera, before.T_camera_marker, now.T_camera_marker);
-        const double m = miss(candidate);
-        if (m < best) {
-          best = m;
-          photo.source = PoseSource::kChained;
-          photo.T_map_camera = candidate;
+    bool found = false;
+    for (const PhotoRecord& earlier : recent_) {
+      if (earlier.anchored != anchored) continue;
+      for (const markers::MarkerDetection& now : photo.detections) {
+        for (const markers::MarkerDetection& before : earlier.detections) {
+          if (before.id != now.id) continue;
+          const Eigen::Isometry3d candidate = localise::ChainThroughMarker(
+              earlier.T_map_camera, before.T_camera_marker, now.T_camera_marker);
+          const std::optional<double> miss = Miss(candidate, photo.pan_rad);
+          if (miss && *miss < best) {
+            best = *miss;
+            photo.T_map_camera = candidate;
+            found = true;
+          }
         }
       }
     }
+    if (found) {
+      photo.anchored = anchored;
+      return true;
+    }
   }
-  if (photo.source == PoseSource::kNone && predicted_base_) {
+  return false;
+}
+
+void Explorer::Localise(PhotoRecord& photo) {
+  if (!T_map_origin_ && photo.reference) {
+    // The first reference marker ever chosen is the map's origin.
+    T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
+                                           options_.camera_mount, photo.pan_rad);
+    LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
+  }
+  // A candidate pose is accepted when it puts the robot near where dead reckoning says it is,
+  // heading roughly the same way (Miss): a marker mistaken for another of the same ID puts the
+  // robot a marker spacing away, or turned by a wall's angle.
+  // A robot that has not moved since an anchored photo is where that photo put it: a chain
+  // through a marker seen with the camera panned would only add that marker's pose error.
+  const bool still_anchored =
+      !moved_since_localised_ && !recent_.empty() && recent_.back().anchored;
+  photo.source = PoseSource::kNone;
+  photo.anchored = false;
+  if (FindOrigin(photo)) {
+    photo.source = PoseSource::kOrigin;
+    photo.anchored = true;
+  } else if (!still_anchored && FindChain(photo)) {
+    photo.source = PoseSource::kChained;
+  } else if (predicted_base_) {
     photo.source = moved_since_localised_ ? PoseSource::kPredicted : PoseSource::kSameStop;
     photo.T_map_camera = *PredictedCamera(photo.pan_rad);
+    photo.anchored = still_anchored;
   }
   if (!photo.localised()) {
     LOG_WARNING("explore: C_g: photo " << photo.number << " could not be localised");
     return;
   }
-  photo.base = localise::BasePose(photo.T_map_camera, mount, photo.pan_rad);
+  photo.base = localise::BasePose(photo.T_map_camera, options_.camera_mount, photo.pan_rad);
   predicted_base_ = photo.base;
-  last_localised_ = photo;
+  recent_.push_back(photo);
+  if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
   moved_since_localised_ = false;
   if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions) {
     loop_closed_ = true;
   }
   LOG_INFO("explore: C_g: photo " << photo.number << " at (" << photo.base.x << ", " << photo.base.y
                                   << ") m, " << photo.base.yaw * kDeg << " deg ("
-                                  << PoseSourceName(photo.source) << ")");
+                                  << PoseSourceName(photo.source)
+                                  << (photo.anchored ? "" : ", by dead reckoning") << ")");
 }
 
 bool Explorer::UpdateMap() {
@@ -415,17 +454,31 @@ bool Explorer::OrientationAdjust() {
 
 bool Explorer::LateralAdjust() {
   const bool left = lateral_turn_sign_ > 0;
+  const double sign = left ? 1.0 : -1.0;
   const double angle = options_.turn_table.AmountFor(options_.lateral_turn_s);
-  if (!Drive(left ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight, options_.lateral_turn_s) ||
-      !Drive(hal::Motion::kForward, options_.lateral_advance_s) ||
-      !Drive(left ? hal::Motion::kTurnRight : hal::Motion::kTurnLeft, options_.lateral_turn_s)) {
+  if (!Drive(left ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight, options_.lateral_turn_s)) {
+    return false;
+  }
+  // The step sideways goes where no photo looked: only as far as the ultrasonic allows.
+  std::optional<double> range;
+  if (!MeasureRange("lateral adjust (ultrasonic)", &range)) return false;
+  double seconds = options_.lateral_advance_s;
+  if (range) {
+    const double room = *range - options_.ultrasonic_threshold_m;
+    seconds = std::min(seconds, options_.advance_table.SecondsFor(room));
+    if (seconds < options_.advance_table.rows.front().seconds) seconds = 0.0;
+    if (seconds < options_.lateral_advance_s) {
+      LOG_INFO("explore: C_i: ultrasonic " << *range << " m: lateral step of " << seconds << " s");
+    }
+  }
+  if (seconds > 0.0 && !Drive(hal::Motion::kForward, seconds)) return false;
+  if (!Drive(left ? hal::Motion::kTurnRight : hal::Motion::kTurnLeft, options_.lateral_turn_s)) {
     return false;
   }
   if (predicted_base_) {
-    const double sign = left ? 1.0 : -1.0;
-    predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
-                      geometry::Pose2{options_.advance_table.AmountFor(options_.lateral_advance_s),
-                                      0.0, -sign * angle};
+    predicted_base_ =
+        *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
+        geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, -sign * angle};
   }
   return true;
 }
@@ -452,7 +505,24 @@ bool Explorer::Advance() {
   return true;
 }
 
+bool Explorer::BackOff() {
+  std::optional<double> range;
+  if (!MeasureRange("back off (ultrasonic)", &range)) return false;
+  if (!range || *range >= options_.ultrasonic_back_off_m) return true;
+  // Table 3.5 read for the backward motion too: the motors run the same, reversed.
+  const double seconds = options_.advance_table.SecondsFor(options_.ultrasonic_back_off_m - *range);
+  LOG_INFO("explore: C_m: ultrasonic " << *range << " m: back off " << seconds << " s");
+  if (!Drive(hal::Motion::kBackward, seconds)) return false;
+  if (predicted_base_) {
+    predicted_base_ =
+        *predicted_base_ * geometry::Pose2{-options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+  }
+  return true;
+}
+
 bool Explorer::Evade() {
+  // An arc sweeps the robot's outer front corner ahead of its bumper: room first.
+  if (!BackOff()) return false;
   // Camera pan to verify (section 3.7.6): look where the robot will face after the turn, from
   // where it stands, so the next photo shares markers with this one.
   if (options_.evasion_look_pan_rad != 0.0 && predicted_base_) {

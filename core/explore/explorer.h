@@ -5,6 +5,7 @@
 // and the map (through the photo sink); never ground truth, so the same loop runs on the robot.
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ struct PhotoRecord {
   PoseSource source = PoseSource::kNone;
   Eigen::Isometry3d T_map_camera = Eigen::Isometry3d::Identity();  // valid when localised
   geometry::Pose2 base;                                            // robot pose in the map
+  // The pose goes back to a marker fix (the origin, or a chain of markers) with no dead
+  // reckoning in between; a predicted pose, and a chain from one, carry the motion's error.
+  bool anchored = false;
   bool localised() const { return source != PoseSource::kNone; }
 };
 
@@ -103,6 +107,11 @@ class Explorer {
   std::optional<std::string> EndReason() const;
   Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
   std::optional<Eigen::Isometry3d> PredictedCamera(double pan_rad) const;
+  std::optional<double> Miss(const Eigen::Isometry3d& T_map_camera, double pan_rad) const;
+  bool FindOrigin(PhotoRecord& photo) const;
+  bool FindChain(PhotoRecord& photo) const;
+  bool MeasureRange(const char* why, std::optional<double>* distance_m);
+  bool BackOff();
 
   hal::Robot& robot_;
   Detector detect_;
@@ -121,7 +130,7 @@ class Explorer {
 
   PhotoRecord photo_;  // the photo being processed
   bool photo_emitted_ = false;
-  std::optional<PhotoRecord> last_localised_;
+  std::deque<PhotoRecord> recent_;                 // the last localised photos, newest at the back
   std::optional<geometry::Pose2> predicted_base_;  // dead reckoning since the last localisation
   std::optional<Eigen::Isometry3d> T_map_origin_;
   int lateral_turn_sign_ = 0;                  // +1: step to the left, -1: to the right

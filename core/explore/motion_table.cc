@@ -27,6 +27,20 @@ double MotionTable::LongestStepWithin(double amount) const {
   return seconds;
 }
 
+double MotionTable::SecondsFor(double amount) const {
+  assert(!rows.empty());
+  if (amount <= 0.0) return 0.0;
+  if (amount <= rows.front().amount) return rows.front().seconds * amount / rows.front().amount;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (amount <= rows[i].amount || i + 1 == rows.size()) {
+      const Row& a = rows[i - 1];
+      const Row& b = rows[i];
+      return a.seconds + (b.seconds - a.seconds) * (amount - a.amount) / (b.amount - a.amount);
+    }
+  }
+  return rows.front().seconds * amount / rows.front().amount;  // a single row
+}
+
 bool MotionTable::IsValid(std::string* error) const {
   if (rows.empty()) {
     *error = "the table has no rows";

@@ -23,6 +23,8 @@ struct MotionTable {
   // The longest tabulated duration whose amount does not exceed `amount`; the shortest row
   // when even that is too much.
   double LongestStepWithin(double amount) const;
+  // The inverse of AmountFor: the duration that does `amount` (zero for no amount).
+  double SecondsFor(double amount) const;
   bool IsValid(std::string* error) const;
 };
 

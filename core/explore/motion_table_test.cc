@@ -18,6 +18,10 @@ TEST(MotionTable, ReadsTheThesisTablesBothWays) {
   EXPECT_DOUBLE_EQ(advance.LongestStepWithin(0.234), 0.5);
   EXPECT_DOUBLE_EQ(advance.LongestStepWithin(-0.1), 0.1);  // never less than the first row
   EXPECT_NEAR(ThesisTurnTable().AmountFor(0.1), 8.41 * M_PI / 180, 1e-12);  // Table 3.3
+  for (double seconds : {0.05, 0.1, 0.37, 0.55, 1.0, 1.3}) {
+    EXPECT_NEAR(advance.SecondsFor(advance.AmountFor(seconds)), seconds, 1e-12) << seconds;
+  }
+  EXPECT_EQ(advance.SecondsFor(-0.01), 0.0);
 }
 
 TEST(MotionTable, RejectsTablesThatDoNotIncrease) {
