@@ -254,6 +254,12 @@ void Explorer::CheckOrientation(Facts& facts) {
 
 void Explorer::CheckLateral(Facts& facts) {
   if (photo_.pan_rad != 0.0) return;
+  if (lateral_blocked_) {
+    // The last step sideways was blocked: asking again would only turn the robot to and fro
+    // (and skip the localisation each time); the advance or the evasion decides instead.
+    lateral_blocked_ = false;
+    return;
+  }
   // The nearest marker on each side of the path (thesis: by d = sqrt(t_x^2 + t_z^2)), leaving
   // out the reference and the wall it is on.
   std::optional<double> reference_depth;
@@ -388,6 +394,10 @@ void Explorer::Localise(PhotoRecord& photo) {
     return;
   }
   photo.base = localise::BasePose(photo.T_map_camera, options_.camera_mount, photo.pan_rad);
+  if (evasion_unmeasured_ && photo.anchored && photo.source != PoseSource::kSameStop &&
+      predicted_base_) {
+    MeasureEvasion(geometry::WrapAngle(photo.base.yaw - predicted_base_->yaw));
+  }
   predicted_base_ = photo.base;
   recent_.push_back(photo);
   if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
@@ -399,6 +409,22 @@ void Explorer::Localise(PhotoRecord& photo) {
                                   << ") m, " << photo.base.yaw * kDeg << " deg ("
                                   << PoseSourceName(photo.source)
                                   << (photo.anchored ? "" : ", by dead reckoning") << ")");
+}
+
+void Explorer::MeasureEvasion(double heading_error_rad) {
+  // The arcs' turn differs from Table 3.4 with the robot, the battery and the floor, and an
+  // evasion that turns too far points the robot across the arena at whatever stands there.
+  // What the last one turned (the heading error of its prediction, the adjusts since counted in
+  // it) scales the arcs' time toward the table's angle, within +-40 %: half way each time, for
+  // one measurement also holds the adjusts' error and the arcs' spread.
+  evasion_unmeasured_ = false;
+  const double turned = options_.evasion_turn_rad + heading_error_rad;
+  if (!(turned > 0.0)) return;
+  evasion_arc_scale_ =
+      std::clamp(evasion_arc_scale_ * std::sqrt(options_.evasion_turn_rad / turned), 0.6, 1.4);
+  LOG_INFO("explore: C_g: the evasion turned " << turned * kDeg << " deg; arcs now "
+                                               << options_.evasion_arc_s * evasion_arc_scale_
+                                               << " s");
 }
 
 bool Explorer::UpdateMap() {
@@ -467,6 +493,7 @@ bool Explorer::LateralAdjust() {
     const double room = *range - options_.ultrasonic_threshold_m;
     seconds = std::min(seconds, options_.advance_table.SecondsFor(room));
     if (seconds < options_.advance_table.rows.front().seconds) seconds = 0.0;
+    lateral_blocked_ = seconds == 0.0;
     if (seconds < options_.lateral_advance_s) {
       LOG_INFO("explore: C_i: ultrasonic " << *range << " m: lateral step of " << seconds << " s");
     }
@@ -533,9 +560,11 @@ bool Explorer::Evade() {
     if (!Verify(look_photo, Emit(look_photo)) || !PanTo(0.0, "C_m (camera pan)")) return false;
   }
   for (int arc = 0; arc < options_.evasion_arcs; ++arc) {
-    if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s)) return false;
+    if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s * evasion_arc_scale_)) return false;
   }
   ++evasions_;
+  // Measured at the first anchored photo after it (Localise), when this one started anchored.
+  evasion_unmeasured_ = !recent_.empty() && recent_.back().anchored;
   if (predicted_base_) {
     const Eigen::Isometry3d G = localise::EvasionG(
         options_.evasion_forward_m, options_.evasion_left_m, options_.evasion_turn_rad);

@@ -112,6 +112,7 @@ class Explorer {
   bool FindChain(PhotoRecord& photo) const;
   bool MeasureRange(const char* why, std::optional<double>* distance_m);
   bool BackOff();
+  void MeasureEvasion(double heading_error_rad);
 
   hal::Robot& robot_;
   Detector detect_;
@@ -134,6 +135,9 @@ class Explorer {
   std::optional<geometry::Pose2> predicted_base_;  // dead reckoning since the last localisation
   std::optional<Eigen::Isometry3d> T_map_origin_;
   int lateral_turn_sign_ = 0;                  // +1: step to the left, -1: to the right
+  bool lateral_blocked_ = false;               // the ultrasonic left no room for the last step
+  double evasion_arc_scale_ = 1.0;             // arc time over the config's, from measured turns
+  bool evasion_unmeasured_ = false;            // the last evasion's turn is still to be measured
   int orientation_turn_sign_ = 0;              // +1: turn left, -1: turn right
   double pending_error_ = 0.0;                 // the facing error the adjust answers
   std::optional<double> error_before_adjust_;  // set right after an adjust, until the next motion
