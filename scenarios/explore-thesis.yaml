@@ -33,6 +33,12 @@ evasion:
 # with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
 verify: {max_per_stop: 2}
 
+# Ours: seconds to wait after every motion before a photo or an echo (the robot coasts for
+# about a quarter of a second once its motors stop; all photos of one stop must share a pose);
+# a photo whose brightest pixel is below black_level saw no light and is taken again, at most
+# black_retakes times.
+photo: {settle_s: 0.3, black_retakes: 2, black_level: 10}
+
 # Ultrasonic check (state C_c; section 9): evade below 30 cm. Ours: below back_off_m, reverse
 # to it before an evasion's arcs; a lateral adjust steps only as far as the ultrasonic allows.
 ultrasonic: {threshold_m: 0.30, before_every_advance: true, back_off_m: 0.12}

@@ -34,6 +34,7 @@ bool ExploreOptions::IsValid(std::string* error) const {
                "evasion needs a positive distance, arc time and at least one arc", error) &&
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
+         Check(settle_s >= 0.0, "settle_s must not be negative", error) &&
          Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
          Check(ultrasonic_back_off_m >= 0.0 && ultrasonic_back_off_m < ultrasonic_threshold_m,
                "ultrasonic.back_off_m must be within [0, threshold_m)", error) &&
@@ -51,7 +52,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
 ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   ExploreOptions o;
   config.ExpectOnlyKeys({"camera_mount", "reference", "orientation_adjust", "lateral_adjust",
-                         "evasion", "verify", "ultrasonic", "advance", "turn", "localise", "end"});
+                         "evasion", "verify", "photo", "ultrasonic", "advance", "turn", "localise",
+                         "end"});
   if (auto f = config.Optional("camera_mount")) {
     f->ExpectOnlyKeys({"forward_m", "left_m", "height_m", "pan_axis_forward_m", "tilt_deg"});
     localise::CameraMount& m = o.camera_mount;
@@ -93,6 +95,12 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   if (auto f = config.Optional("verify")) {
     f->ExpectOnlyKeys({"max_per_stop"});
     if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
+  }
+  if (auto f = config.Optional("photo")) {
+    f->ExpectOnlyKeys({"settle_s", "black_retakes", "black_level"});
+    if (auto t = f->Optional("settle_s")) o.settle_s = t->Number(0, 5);
+    if (auto n = f->Optional("black_retakes")) o.black_retakes = n->Integer(0, 10);
+    if (auto n = f->Optional("black_level")) o.black_level = n->Integer(0, 255);
   }
   if (auto f = config.Optional("ultrasonic")) {
     f->ExpectOnlyKeys({"threshold_m", "before_every_advance", "back_off_m"});

@@ -44,6 +44,16 @@ struct ExploreOptions {
   // photographed again, the camera panned toward them, at most this many per stop.
   int verify_max_per_stop = 2;
 
+  // Ours, not the thesis's: after a motion the robot coasts for about a quarter of a second
+  // (simulated K0073), so it waits this long before it photographs or measures. A photo taken
+  // while it still turns breaks the assumption that all the photos of one stop share a pose.
+  double settle_s = 0.3;
+  // Ours: a photo whose brightest pixel is below `black_level` saw no light (a camera glitch, a
+  // covered lens); it is taken again up to this many times before it counts as a photo that
+  // shows nothing.
+  int black_retakes = 2;
+  int black_level = 10;
+
   // Ultrasonic check (section 3.5.3, state C_c; section 9).
   double ultrasonic_threshold_m = 0.30;
   bool ultrasonic_before_every_advance = true;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 
 #include "core/util/log.h"
 
@@ -154,6 +155,12 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   // photos in order.
   if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
+  for (int retake = 0; shot.ok() && IsBlack(shot->image) && retake < options_.black_retakes;
+       ++retake) {
+    LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_
+                            << " saw no light; taking it again");
+    shot = robot_.camera().Capture();
+  }
   if (!shot.ok()) return Fail(std::string(StateName(state)) + " (camera)", shot.status());
   photo = PhotoRecord{};
   photo.number = next_photo_number_++;
@@ -168,6 +175,12 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
                        << photo.detections.size() << " markers, pan " << std::lround(pan_rad * kDeg)
                        << " deg");
   return true;
+}
+
+bool Explorer::IsBlack(const cv::Mat& image) const {
+  double brightest = 0.0;
+  cv::minMaxLoc(image.reshape(1), nullptr, &brightest);
+  return brightest < options_.black_level;
 }
 
 bool Explorer::TakePhoto(Facts& facts) {
@@ -460,7 +473,8 @@ bool Explorer::Drive(hal::Motion motion, double seconds) {
   if (!status.ok()) return Fail(std::string("motion ") + hal::MotionName(motion), status);
   moved_since_localised_ = true;
   ++motions_;
-  return true;
+  status = robot_.clock().WaitFor(hal::Seconds(options_.settle_s));
+  return status.ok() || Fail("waiting for the robot to settle", status);
 }
 
 bool Explorer::OrientationAdjust() {

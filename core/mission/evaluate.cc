@@ -70,11 +70,18 @@ Evaluation Evaluate(const std::vector<MarkerPose>& map, const std::vector<Stampe
                     const EvaluateOptions& options) {
   Evaluation e;
   double sum_squares = 0.0;
+  const Eigen::Vector2d origin = T_world_map.translation().head<2>();
+  double turn_dot = 0.0, turn_cross = 0.0;
   for (const MarkerPose& m : map) {
     const Eigen::Vector2d p = (T_world_map * m.pose).translation().head<2>();
     double nearest = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d nearest_true = p;
     for (const MarkerPose& t : truth) {
-      if (t.id == m.id) nearest = std::min(nearest, (t.pose.translation().head<2>() - p).norm());
+      const Eigen::Vector2d q = t.pose.translation().head<2>();
+      if (t.id == m.id && (q - p).norm() < nearest) {
+        nearest = (q - p).norm();
+        nearest_true = q;
+      }
     }
     if (nearest > options.match_gate_m) {
       ++e.markers_spurious;
@@ -83,8 +90,13 @@ Evaluation Evaluate(const std::vector<MarkerPose>& map, const std::vector<Stampe
     ++e.markers_matched;
     sum_squares += nearest * nearest;
     e.marker_error_max_m = std::max(e.marker_error_max_m, nearest);
+    const Eigen::Vector2d a = p - origin, b = nearest_true - origin;
+    turn_dot += a.dot(b);
+    turn_cross += a.x() * b.y() - a.y() * b.x();
   }
   if (e.markers_matched > 0) e.marker_error_rms_m = std::sqrt(sum_squares / e.markers_matched);
+  // The map's turn is the opposite of the one that takes it onto the truth.
+  e.turn_about_origin_rad = -std::atan2(turn_cross, turn_dot);
 
   e.extent_m = Extent(WallPoints(map, T_world_map, options.wall_marker_id));
   e.extent_true_m =

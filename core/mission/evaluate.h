@@ -31,6 +31,11 @@ struct Evaluation {
   Eigen::Vector2d extent_m = Eigen::Vector2d::Zero();  // world axes, from the wall markers
   Eigen::Vector2d extent_true_m = Eigen::Vector2d::Zero();
   double ate_m = 0.0;  // RMS of the robot position error over the estimated poses
+  // The turn about the origin marker that best takes the matched markers onto their true
+  // places (least squares), radians, counterclockwise seen from above: how far the map's frame
+  // is turned from the origin marker's true facing. Rotation errors grow with distance from
+  // the origin; this names that part of the marker errors.
+  double turn_about_origin_rad = 0.0;
 };
 
 // The true marker that the run chose as its origin: the wall marker nearest to where the first

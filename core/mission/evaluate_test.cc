@@ -41,6 +41,18 @@ TEST(Evaluate, ThroughTheOriginsTruePoseWithoutFitting) {
   EXPECT_NEAR(e.ate_m, 0.04, 1e-9);
 }
 
+TEST(Evaluate, NamesTheMapsTurnAboutTheOrigin) {
+  const std::vector<MarkerPose> truth = Arena();
+  const Eigen::Isometry3d T_world_map = At(0.0, 0.6, M_PI / 2.0);
+  // The map as built turned by half a degree about its origin marker (counterclockwise).
+  const Eigen::Isometry3d turn = At(0.0, 0.0, 0.5 * M_PI / 180.0);
+  std::vector<MarkerPose> map;
+  for (const MarkerPose& m : truth) map.push_back({m.id, turn * T_world_map.inverse() * m.pose});
+  const Evaluation e = Evaluate(map, {}, T_world_map, truth, {});
+  EXPECT_NEAR(e.turn_about_origin_rad, 0.5 * M_PI / 180.0, 1e-9);
+  EXPECT_GT(e.marker_error_max_m, 0.01) << "2 m from the origin, half a degree is 1.7 cm";
+}
+
 TEST(Evaluate, WorldFromMapAndOriginIdentification) {
   const std::vector<MarkerPose> truth = Arena();
   const Eigen::Isometry3d camera = At(0.5, 0.55, M_PI);

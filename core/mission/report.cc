@@ -37,9 +37,10 @@ nlohmann::json TruthJson(const std::optional<Evaluation>& truth) {
     j["extent_m"] = {e.extent_m.x(), e.extent_m.y()};
     j["extent_true_m"] = {e.extent_true_m.x(), e.extent_true_m.y()};
     j["ate_m"] = e.ate_m;
+    j["turn_about_origin_deg"] = e.turn_about_origin_rad * 180.0 / M_PI;
   } else {
-    for (const char* key :
-         {"marker_error_rms_m", "marker_error_max_m", "extent_m", "extent_true_m", "ate_m"}) {
+    for (const char* key : {"marker_error_rms_m", "marker_error_max_m", "extent_m", "extent_true_m",
+                            "ate_m", "turn_about_origin_deg"}) {
       j[key] = nullptr;
     }
   }
@@ -236,6 +237,9 @@ std::string ReportMarkdown(const RunReport& r) {
                        : std::string("?")),
               [](const Evaluation& e) { return Cm(e.extent_m.x()) + " x " + Cm(e.extent_m.y()); });
     truth_row("trajectory error ATE (cm)", [](const Evaluation& e) { return Cm(e.ate_m); });
+    truth_row("map turned about the origin (deg)", [](const Evaluation& e) {
+      return Format("%.2f", e.turn_about_origin_rad * 180.0 / M_PI);
+    });
     md << "\nMarkers in the world: " << r.markers_true << ". Collisions: " << r.collisions << ".\n";
   }
   if (!r.files.empty()) {

@@ -20,6 +20,7 @@ bool JointOptions::IsValid(std::string* error) const {
   if (!(max_ambiguity > 0.0 && max_ambiguity <= 1.0)) {
     return fail("joint optimisation: max_ambiguity must be in (0, 1]");
   }
+  if (!(pan_sd_rad >= 0.0)) return fail("joint optimisation: pan_sd_rad must not be negative");
   if (max_iterations < 1 || !(function_tolerance > 0.0)) {
     return fail("joint optimisation: iterations and tolerance must be positive");
   }
@@ -118,10 +119,11 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   std::vector<std::array<double, 6>> marker(n_nodes);
   for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(map.Nodes()[n].T_map_marker);
 
+  std::vector<double> pan_error(n_photos, 0.0);
   auto camera_from_marker = [&](const View& v) {
     const std::array<double, 3>& r = robot[stop_of_photo[v.photo]];
-    const Eigen::Isometry3d T_map_camera =
-        localise::CameraPose({r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad);
+    const Eigen::Isometry3d T_map_camera = localise::CameraPose(
+        {r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad + pan_error[v.photo]);
     return T_map_camera.inverse() * FromPoseBlock(marker[v.node].data());
   };
   summary.rms_initial_px = ReprojectionRms(views, camera, points, camera_from_marker);
@@ -130,14 +132,26 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
   std::unique_ptr<ceres::LossFunction> loss(MakeLoss(options));
+  const Eigen::Vector3d pan_axis(mo.mount.pan_axis_forward_m, mo.mount.left_m, mo.mount.height_m);
   for (const View& v : views) {
     const Eigen::Isometry3d T_camera_base =
         localise::BaseFromCamera(mo.mount, map.Photos()[v.photo].pan_rad).inverse();
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 6>(
+        new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 1, 6>(
             new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
-                                  points[v.node], v.observation->points}),
-        loss.get(), robot[stop_of_photo[v.photo]].data(), marker[v.node].data());
+                                  pan_axis, points[v.node], v.observation->points}),
+        loss.get(), robot[stop_of_photo[v.photo]].data(), &pan_error[v.photo],
+        marker[v.node].data());
+  }
+  for (int p = 0; p < n_photos; ++p) {
+    if (!problem.HasParameterBlock(&pan_error[p])) continue;
+    if (options.pan_sd_rad > 0.0) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PanErrorPrior, 1, 1>(
+                                   new PanErrorPrior{options.pan_sd_rad}),
+                               nullptr, &pan_error[p]);
+    } else {
+      problem.SetParameterBlockConstant(&pan_error[p]);
+    }
   }
   // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
   // marker's floor position and rotation are held (they define M). Its height is not a gauge

@@ -7,7 +7,8 @@
 // polishes each view but cannot correct the robot poses: the thesis's own limit.
 //
 // OptimiseJoint goes beyond it: one bundle adjustment over every photo's planar robot pose
-// (x, y, yaw, with the camera mount and that photo's pan known) and every marker's 6-DoF pose,
+// (x, y, yaw, with the camera mount known), every photo's pan error (the servo does not reach
+// exactly the commanded angle) and every marker's 6-DoF pose,
 // using all observations, so markers seen together constrain each other and re-seeing the
 // origin closes the loop. The origin marker's floor position and rotation are held (the gauge;
 // its height above the floor is estimated). Sparse Schur, robust loss, one thread.
@@ -89,6 +90,10 @@ struct JointOptions {
   // left out: their pixels are fine, but the map's starting pose for a marker seen only so may
   // sit in the wrong minimum. 1.0 keeps every view.
   double max_ambiguity = 0.95;
+  // The pan servo's error, one standard deviation: each photo's pan is estimated about the
+  // commanded angle with this prior (it weighs as much as one pixel of reprojection). An SG90
+  // hobby servo, as on the K0073, misses by about a degree. 0 holds the pan as commanded.
+  double pan_sd_rad = 1.0 * M_PI / 180.0;
   int max_iterations = 100;
   double function_tolerance = 1e-8;
   bool compute_uncertainty = true;  // covariance of the marker positions (costs a few ms)

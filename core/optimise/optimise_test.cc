@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "core/map/synthetic_scene.h"
 
@@ -217,6 +218,79 @@ TEST(Optimise, PhotosOfOneStopShareTheRobotPose) {
     EXPECT_EQ(result.robot[p].x, result.robot[p - 1].x) << "photo " << p;
     EXPECT_EQ(result.robot[p].yaw, result.robot[p - 1].yaw) << "photo " << p;
   }
+}
+
+// The scene's stops, each photographing its markers one at a time with the camera panned to
+// centre it (as the explorer verifies a marker); the servo misses each commanded pan by
+// `pan_sd_rad`, and the photos record the commanded pan only.
+map::MarkerMap OnePanPerMarker(const SyntheticScene& scene, double pan_sd_rad,
+                               std::map<int, int>* truth_of_photo) {
+  map::MarkerMap map(scene.options.map);
+  const map::MapOptions& mo = scene.options.map;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  int number = 0;
+  for (size_t p = 0; p < scene.photos.size(); ++p) {
+    for (int m : scene.truth[p]) {
+      const Eigen::Isometry3d& T_map_marker = scene.markers[m].T_map_marker;
+      const Eigen::Vector3d in_base =
+          scene.true_robot[p].ToIsometry3().inverse() * T_map_marker.translation();
+      map::PhotoRecord photo = scene.photos[p];
+      photo.number = ++number;
+      photo.stop = static_cast<int>(p);
+      photo.pan_rad = std::atan2(in_base.y(), in_base.x() - mo.mount.pan_axis_forward_m);
+      const double true_pan = photo.pan_rad + pan_sd_rad * unit(rng);
+      markers::MarkerDetection d;
+      d.id = scene.markers[m].id;
+      d.T_camera_marker =
+          localise::CameraPose(scene.true_robot[p], mo.mount, true_pan).inverse() * T_map_marker;
+      const auto points = markers::MarkerFramePoints(d.id, mo.marker_side_m);
+      for (int j = 0; j < markers::kPointsPerMarker; ++j) {
+        d.points[j] = scene.options.camera.Project(d.T_camera_marker * points[j]) +
+                      scene.options.pixel_noise_px * Eigen::Vector2d(unit(rng), unit(rng));
+      }
+      photo.detections = {d};
+      (*truth_of_photo)[photo.number] = m;
+      if (map.HasOrigin()) {
+        map.AddPhoto(photo);
+      } else {
+        map.AddFirstPhoto(photo, 0);
+      }
+    }
+  }
+  return map;
+}
+
+// A servo that misses the commanded pan by a degree or two: the joint BA estimates each photo's
+// pan; holding the pans as commanded leaves pixels unexplained and the markers further off.
+TEST(Optimise, JointEstimatesThePanTheServoMissed) {
+  const SyntheticScene scene = map::MakeScene(SceneOptions{});
+  std::map<int, int> truth_of_photo;
+  const map::MarkerMap map = OnePanPerMarker(scene, 1.5 * M_PI / 180.0, &truth_of_photo);
+  const auto errors = [&](const OptimisedMap& result) {
+    PositionErrors e;
+    for (const OptimisedMarker& m : result.markers) {
+      const int truth = truth_of_photo.at(map.FindNode(m.key)->observations.front().photo);
+      const double d =
+          (m.T_map_marker.translation() - scene.markers[truth].T_map_marker.translation()).norm();
+      e.rms += d * d / result.markers.size();
+      e.max = std::max(e.max, d);
+    }
+    e.rms = std::sqrt(e.rms);
+    return e;
+  };
+  JointOptions held;
+  held.pan_sd_rad = 0.0;
+  const OptimisedMap as_commanded = OptimiseJoint(map, scene.options.camera, held);
+  const OptimisedMap estimated = OptimiseJoint(map, scene.options.camera);
+  EXPECT_TRUE(estimated.summary.converged) << estimated.summary.termination;
+  EXPECT_LT(estimated.summary.rms_final_px, 1.0);
+  EXPECT_GT(as_commanded.summary.rms_final_px, 2.0 * estimated.summary.rms_final_px);
+  EXPECT_EQ(estimated.summary.markers, static_cast<int>(map.Nodes().size()));
+  const PositionErrors e = errors(estimated);
+  // Measured: 0.65 against 3.5 px, 4.7 against 8.6 cm (one marker per photo constrains the
+  // map much less than the scene's photos do).
+  EXPECT_LT(e.rms, 0.7 * errors(as_commanded).rms);
 }
 
 TEST(Optimise, EmptyMapsGiveEmptyResults) {

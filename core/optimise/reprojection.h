@@ -71,31 +71,48 @@ struct RelativeReprojection {
   }
 };
 
-// The joint cost: a planar robot pose [x, y, yaw] in M and a marker pose in M, through this
-// photo's fixed camera <- base transform (mount and pan: localise::BaseFromCamera).
+// The joint cost: a planar robot pose [x, y, yaw] in M, the photo's pan error [radians] and a
+// marker pose in M. The camera <- base transform is that of the commanded pan
+// (localise::BaseFromCamera); the pan error turns the camera further about the pan axis, which
+// stands at `pan_axis` in the base frame, pointing up.
 struct JointReprojection {
   const camera::CameraModel& camera;
   Eigen::Matrix3d R_camera_base;
   Eigen::Vector3d t_camera_base;
+  Eigen::Vector3d pan_axis;
   MarkerPoints points;
   MarkerPixels pixels;
 
   template <typename T>
-  bool operator()(const T* robot, const T* map_from_marker, T* residuals) const {
+  bool operator()(const T* robot, const T* pan_error, const T* map_from_marker,
+                  T* residuals) const {
     T p[markers::kPointsPerMarker][3];
     PosePoints(map_from_marker, points, p);
     using std::cos, std::sin;
     const T c = cos(robot[2]), s = sin(robot[2]);
+    const T cp = cos(pan_error[0]), sp = sin(pan_error[0]);
     for (auto& q : p) {
-      // Map -> base (the inverse of the planar pose), then base -> camera.
+      // Map -> base (the inverse of the planar pose), back through the pan error about the pan
+      // axis, then base -> camera at the commanded pan.
       const T dx = q[0] - robot[0], dy = q[1] - robot[1];
-      const T b[3] = {c * dx + s * dy, -s * dx + c * dy, q[2]};
+      const T ax = c * dx + s * dy - pan_axis.x(), ay = -s * dx + c * dy - pan_axis.y();
+      const T b[3] = {cp * ax + sp * ay + pan_axis.x(), -sp * ax + cp * ay + pan_axis.y(), q[2]};
       for (int i = 0; i < 3; ++i) {
         q[i] = R_camera_base(i, 0) * b[0] + R_camera_base(i, 1) * b[1] +
                R_camera_base(i, 2) * b[2] + t_camera_base(i);
       }
     }
     return Residuals(camera, p, pixels, residuals);
+  }
+};
+
+// The prior on a photo's pan error: zero mean, `sd_rad` counting as one pixel of reprojection.
+struct PanErrorPrior {
+  double sd_rad;
+  template <typename T>
+  bool operator()(const T* pan_error, T* residual) const {
+    residual[0] = pan_error[0] / sd_rad;
+    return true;
   }
 };
 
