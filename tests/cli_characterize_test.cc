@@ -28,7 +28,8 @@ using ::testing::Not;
 
 struct Outcome {
   int exit_code = -1;
-  std::string errors;  // what the command wrote to stderr
+  std::string output;  // what the command wrote to stdout
+  std::string errors;  // and to stderr
   int robots_opened = 0;
 };
 
@@ -51,6 +52,7 @@ Outcome Characterize(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {"characterize"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::reverse(argv.begin(), argv.end());  // CLI11 takes them last first
+  ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   try {
     app.parse(argv);
@@ -60,6 +62,7 @@ Outcome Characterize(const std::vector<std::string>& args) {
     std::fprintf(stderr, "%s\n", e.what());
   }
   outcome.errors = ::testing::internal::GetCapturedStderr();
+  outcome.output = ::testing::internal::GetCapturedStdout();
   return outcome;
 }
 
@@ -129,6 +132,28 @@ TEST(CharacterizeOnARealRobot, OptionsThatCannotWorkAreRefused) {
     EXPECT_EQ(out.robots_opened, 0) << c.message;
   }
 }
+
+#if OTSLAM_HAVE_SIM
+// The rig check through the simulator's overhead camera: the floor from worlds/open-floor.yaml's
+// floor marker at (0, -0.30), the back marker 3 cm behind the robot's centre at the origin, so
+// 3 cm behind and 30 cm to the left of the floor marker, heading along its top.
+TEST(CharacterizeCheckRig, PrintsWhereTheCameraSeesTheBackMarker) {
+  const Outcome out = Characterize({"--backend", "sim", "--check-rig", "--config",
+                                    OTSLAM_SOURCE_DIR "/scenarios/characterize.yaml"});
+  EXPECT_EQ(out.exit_code, kExitOk) << out.errors;
+  EXPECT_THAT(out.output, HasSubstr("overhead camera (simulated): 1.10"));
+  const auto at = out.output.find("back marker 1 at x ");
+  ASSERT_NE(at, std::string::npos) << out.output;
+  double x_cm = 0, y_cm = 0, heading_deg = 0;
+  ASSERT_EQ(std::sscanf(out.output.c_str() + at, "back marker 1 at x %lf cm, y %lf cm, heading %lf",
+                        &x_cm, &y_cm, &heading_deg),
+            3);
+  EXPECT_NEAR(x_cm, -3.0, 0.3);
+  EXPECT_NEAR(y_cm, 30.0, 0.3);
+  EXPECT_NEAR(heading_deg, 0.0, 0.5);
+  EXPECT_THAT(out.output, Not(HasSubstr("Table 3.3")));  // no run
+}
+#endif
 
 }  // namespace
 }  // namespace otslam::cli

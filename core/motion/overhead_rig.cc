@@ -9,7 +9,16 @@
 namespace otslam::motion {
 namespace {
 
-// The best detection of marker `id` in one photo, or nothing when it is not seen.
+// The rotation nearest (Frobenius) to the sum of the given ones: their chordal mean.
+Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& sum) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
+  fix(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixU() * fix * svd.matrixV().transpose();
+}
+
+}  // namespace
+
 hal::Result<std::optional<Eigen::Isometry3d>> PhotographMarker(
     const OverheadCamera& overhead, int id, const markers::DetectorOptions& detector) {
   hal::Result<hal::Photo> photo = overhead.camera->Capture();
@@ -22,16 +31,6 @@ hal::Result<std::optional<Eigen::Isometry3d>> PhotographMarker(
   if (!best) return std::optional<Eigen::Isometry3d>();
   return std::optional<Eigen::Isometry3d>(best->T_camera_marker);
 }
-
-// The rotation nearest (Frobenius) to the sum of the given ones: their chordal mean.
-Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& sum) {
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
-  fix(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * fix * svd.matrixV().transpose();
-}
-
-}  // namespace
 
 bool FloorMarkerOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& why) {

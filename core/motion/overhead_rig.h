@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct OverheadCamera {
   hal::Camera* camera = nullptr;
   camera::CameraModel model;
 };
+
+// One overhead photo: the best detection of marker `id` (camera-from-marker pose), or nothing
+// when the photo does not show it.
+hal::Result<std::optional<Eigen::Isometry3d>> PhotographMarker(
+    const OverheadCamera& overhead, int id, const markers::DetectorOptions& detector);
 
 // The marker that shows the camera where the floor is: printed like the others, lying flat on
 // the floor in view, anywhere off the robot's path (or taken away once the floor is measured).

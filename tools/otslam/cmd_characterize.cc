@@ -45,6 +45,7 @@ struct CharacterizeArgs {
   double marker_size_cm = 10.0;  // the back marker on a real robot
   motion::FloorMarkerOptions floor;
   double floor_marker_size_cm = 10.0;
+  bool check_rig = false;
 };
 
 const char* kYExplanation =
@@ -91,6 +92,29 @@ void PrintFloor(const std::string& camera, const motion::FloorReference& floor,
       marker.id, floor.photos_seen, marker.photos);
 }
 
+// --check-rig: where the camera sees the back marker on the floor, with nothing moving.
+int CheckRig(const motion::OverheadCamera& overhead, const motion::FloorReference& floor,
+             const motion::CharacterizationOptions& options) {
+  auto seen = motion::PhotographMarker(overhead, options.marker_id, options.detector);
+  if (!seen.ok()) {
+    std::fprintf(stderr, "otslam: characterize: %s\n", seen.status().ToString().c_str());
+    return kExitFailed;
+  }
+  if (!seen->has_value()) {
+    std::printf(
+        "back marker %d not seen: put the robot at its start under the camera, the marker flat "
+        "on its back\n",
+        options.marker_id);
+    return kExitFailed;
+  }
+  const geometry::Pose2 at = motion::FloorPoseOfFlatMarker(floor.T_camera_floor, **seen);
+  std::printf(
+      "back marker %d at x %.1f cm, y %.1f cm, heading %.1f deg in the floor marker's frame (x "
+      "along its printed top, y to its left): the rig is ready\n",
+      options.marker_id, 100.0 * at.x, 100.0 * at.y, at.yaw * 180.0 / std::numbers::pi);
+  return kExitOk;
+}
+
 int RunRig(const motion::CharacterizationRig& rig, const motion::CharacterizationOptions& options,
            const motion::FloorReference& floor, const std::string& robot, const std::string& out) {
   auto result = motion::RunCameraCharacterization(
@@ -131,6 +155,7 @@ int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot,
     return kExitFailed;
   }
   PrintFloor("(simulated)", rig->floor, args.floor);
+  if (args.check_rig) return CheckRig(rig->rig.overhead, rig->floor, options);
   return RunRig(rig->rig, options, rig->floor, "simulated", args.out);
 }
 #endif
@@ -195,6 +220,7 @@ int CharacterizeWithUsbCamera(const CharacterizeArgs& args, const Context& conte
   }
   const std::string device = "/dev/video" + std::to_string(args.overhead_camera);
   PrintFloor(device, *floor, args.floor);
+  if (args.check_rig) return CheckRig(rig.overhead, *floor, options);
   rig.T_camera_floor = floor->T_camera_floor;
   hal::BackendOptions backend_options{.config = args.config, .settings = {}};
   if (!args.robot_host.empty()) backend_options.settings["host"] = args.robot_host;
@@ -212,6 +238,12 @@ int Characterize(const CharacterizeArgs& args, const Context& context) {
   std::string error;
   if (!args.floor.IsValid(&error)) {
     std::fprintf(stderr, "otslam: characterize: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  if (args.check_rig && args.ground_truth) {
+    std::fprintf(stderr,
+                 "otslam: characterize: --check-rig looks through the camera; "
+                 "--ground-truth does not use one\n");
     return kExitBadInput;
   }
   motion::CharacterizationOptions options;
@@ -286,6 +318,9 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
                   "The floor marker's printed side, cm")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 100.0));
+  sub->add_flag("--check-rig", args->check_rig,
+                "Measure the floor, look for the back marker once, print what the camera sees "
+                "and stop: nothing moves (a real robot is not even opened)");
   sub->callback([&context, args] {
     args->floor.side_m = args->floor_marker_size_cm / 100.0;
     context.action = [&context, args] { return Characterize(*args, context); };
