@@ -53,6 +53,7 @@ nlohmann::json FiguresJson(const OptimisationFigures& f) {
   j["markers"] = f.markers;
   j["images"] = f.images;
   j["observations"] = f.observations;
+  j["outliers"] = f.outliers;
   j["iterations"] = f.iterations;
   j["rms_initial_px"] = f.rms_initial_px;
   j["rms_final_px"] = f.rms_final_px;
@@ -185,9 +186,10 @@ std::string ReportMarkdown(const RunReport& r) {
   row("images", std::to_string(r.images), std::to_string(r.images),
       std::to_string(kThesisTest1.images), std::to_string(kThesisTest2.images));
   both(
-      "markers placed / views used",
+      "markers placed / views used / left out",
       [](const OptimisationFigures& f) {
-        return std::to_string(f.markers) + " / " + std::to_string(f.observations);
+        return std::to_string(f.markers) + " / " + std::to_string(f.observations) + " / " +
+               std::to_string(f.outliers);
       },
       "-", "-");
   both("iterations", integer(&OptimisationFigures::iterations),

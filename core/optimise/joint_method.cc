@@ -21,6 +21,9 @@ bool JointOptions::IsValid(std::string* error) const {
     return fail("joint optimisation: max_ambiguity must be in (0, 1]");
   }
   if (!(pan_sd_rad >= 0.0)) return fail("joint optimisation: pan_sd_rad must not be negative");
+  if (!(outlier_px > 0.0) || outlier_rounds < 0) {
+    return fail("joint optimisation: outlier_px must be positive and outlier_rounds not negative");
+  }
   if (max_iterations < 1 || !(function_tolerance > 0.0)) {
     return fail("joint optimisation: iterations and tolerance must be positive");
   }
@@ -72,33 +75,38 @@ void MarkerSigmas(ceres::Problem& problem, const ceres::Solver::Summary& solved,
 
 }  // namespace
 
+// The views whose nodes a chain of shared stops links to the origin, and those nodes.
+std::vector<View> LinkedViews(const std::vector<View>& views, int n_nodes,
+                              const std::vector<int>& stop_of_photo, int n_stops,
+                              std::vector<bool>* linked) {
+  *linked = LinkedToOrigin(views, n_nodes, stop_of_photo, n_stops);
+  std::vector<View> out;
+  for (const View& v : views) {
+    if ((*linked)[v.node]) out.push_back(v);
+  }
+  return out;
+}
+
 OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel& camera,
                            const JointOptions& options) {
   assert(options.IsValid(nullptr));
   const auto start = std::chrono::steady_clock::now();
   int dropped = 0;
-  std::vector<View> all_views = CollectViews(map, options.max_ambiguity, &dropped);
+  const std::vector<View> all_views = CollectViews(map, options.max_ambiguity, &dropped);
   const int n_nodes = static_cast<int>(map.Nodes().size());
   const int n_photos = static_cast<int>(map.Photos().size());
   int n_stops = 0;
   const std::vector<int> stop_of_photo = StopOfPhoto(map, &n_stops);
-  const std::vector<bool> linked = LinkedToOrigin(all_views, n_nodes, stop_of_photo, n_stops);
-  std::vector<View> views;
-  for (const View& v : all_views) {
-    if (linked[v.node]) views.push_back(v);
-  }
-  OptimisedMap result = StartResult(map, "joint", views);
-  OptimisationSummary& summary = result.summary;
-  summary.dropped_ambiguous = dropped;
-  std::vector<int> placed;
-  for (int n = 0; n < n_nodes; ++n) {
-    if (linked[n]) {
-      placed.push_back(n);
-    } else {
-      result.unplaced_keys.push_back(map.Nodes()[n].key);
+  std::vector<bool> linked;
+  std::vector<View> views = LinkedViews(all_views, n_nodes, stop_of_photo, n_stops, &linked);
+  if (views.empty()) {
+    OptimisedMap empty = StartResult(map, "joint", views);
+    empty.summary.dropped_ambiguous = dropped;
+    for (int n = 0; n < n_nodes; ++n) {
+      if (!linked[n]) empty.unplaced_keys.push_back(map.Nodes()[n].key);
     }
+    return empty;
   }
-  if (views.empty()) return result;
 
   const map::MapOptions& mo = map.options();
   const std::vector<MarkerPoints> points = NodePoints(map);
@@ -126,39 +134,10 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
         {r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad + pan_error[v.photo]);
     return T_map_camera.inverse() * FromPoseBlock(marker[v.node].data());
   };
-  summary.rms_initial_px = ReprojectionRms(views, camera, points, camera_from_marker);
+  const double rms_initial_px = ReprojectionRms(views, camera, points, camera_from_marker);
 
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
   std::unique_ptr<ceres::LossFunction> loss(MakeLoss(options));
   const Eigen::Vector3d pan_axis(mo.mount.pan_axis_forward_m, mo.mount.left_m, mo.mount.height_m);
-  for (const View& v : views) {
-    const Eigen::Isometry3d T_camera_base =
-        localise::BaseFromCamera(mo.mount, map.Photos()[v.photo].pan_rad).inverse();
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 1, 6>(
-            new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
-                                  pan_axis, points[v.node], v.observation->points}),
-        loss.get(), robot[stop_of_photo[v.photo]].data(), &pan_error[v.photo],
-        marker[v.node].data());
-  }
-  for (int p = 0; p < n_photos; ++p) {
-    if (!problem.HasParameterBlock(&pan_error[p])) continue;
-    if (options.pan_sd_rad > 0.0) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PanErrorPrior, 1, 1>(
-                                   new PanErrorPrior{options.pan_sd_rad}),
-                               nullptr, &pan_error[p]);
-    } else {
-      problem.SetParameterBlockConstant(&pan_error[p]);
-    }
-  }
-  // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
-  // marker's floor position and rotation are held (they define M). Its height is not a gauge
-  // freedom: the robots stand on the floor, and the first sighting's height (from one noisy
-  // pose) would otherwise bend every later view of the origin.
-  problem.SetManifold(marker[0].data(), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
-
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_SCHUR;
   // Eigen's sparse Cholesky: one thread whatever OpenMP says (Debian's CHOLMOD starts its own).
@@ -167,17 +146,75 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;
   solver.logging_type = ceres::SILENT;
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  std::unique_ptr<ceres::Problem> problem;
   ceres::Solver::Summary solved;
-  ceres::Solve(solver, &problem, &solved);
-  summary.iterations = solved.num_successful_steps + solved.num_unsuccessful_steps;
+  int iterations = 0, outliers = 0;
+  for (int round = 0;; ++round) {
+    problem = std::make_unique<ceres::Problem>(problem_options);
+    for (const View& v : views) {
+      const Eigen::Isometry3d T_camera_base =
+          localise::BaseFromCamera(mo.mount, map.Photos()[v.photo].pan_rad).inverse();
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 1,
+                                          6>(new JointReprojection{
+              camera, T_camera_base.linear(), T_camera_base.translation(), pan_axis,
+              points[v.node], v.observation->points}),
+          loss.get(), robot[stop_of_photo[v.photo]].data(), &pan_error[v.photo],
+          marker[v.node].data());
+    }
+    for (int p = 0; p < n_photos; ++p) {
+      if (!problem->HasParameterBlock(&pan_error[p])) continue;
+      if (options.pan_sd_rad > 0.0) {
+        problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PanErrorPrior, 1, 1>(
+                                      new PanErrorPrior{options.pan_sd_rad}),
+                                  nullptr, &pan_error[p]);
+      } else {
+        problem->SetParameterBlockConstant(&pan_error[p]);
+      }
+    }
+    // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
+    // marker's floor position and rotation are held (they define M). Its height is not a gauge
+    // freedom: the robots stand on the floor, and the first sighting's height (from one noisy
+    // pose) would otherwise bend every later view of the origin.
+    problem->SetManifold(marker[0].data(), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
+    ceres::Solve(solver, problem.get(), &solved);
+    iterations += solved.num_successful_steps + solved.num_unsuccessful_steps;
+    if (round == options.outlier_rounds) break;
+    // A view the solution explains this badly is a wrong association (a marker taken for
+    // another of its ID) or a bad detection: the robust loss only tempers its pull on the map.
+    std::vector<View> kept;
+    for (const View& v : views) {
+      if (ReprojectionRms({v}, camera, points, camera_from_marker) <= options.outlier_px) {
+        kept.push_back(v);
+      }
+    }
+    if (kept.size() == views.size()) break;
+    outliers += static_cast<int>(views.size() - kept.size());
+    views = LinkedViews(kept, n_nodes, stop_of_photo, n_stops, &linked);
+  }
+
+  OptimisedMap result = StartResult(map, "joint", views);
+  OptimisationSummary& summary = result.summary;
+  summary.dropped_ambiguous = dropped;
+  summary.dropped_outliers = outliers;
+  summary.rms_initial_px = rms_initial_px;
+  summary.iterations = iterations;
   summary.converged = solved.termination_type == ceres::CONVERGENCE;
   summary.termination = solved.message;
   summary.rms_final_px = ReprojectionRms(views, camera, points, camera_from_marker);
   summary.rms_final_map_px = summary.rms_final_px;
 
-  for (int n : placed) {
-    result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
-                              FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
+  std::vector<int> placed;
+  for (int n = 0; n < n_nodes; ++n) {
+    if (linked[n]) {
+      placed.push_back(n);
+      result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
+                                FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
+    } else {
+      result.unplaced_keys.push_back(map.Nodes()[n].key);
+    }
   }
   std::vector<bool> stop_used(n_stops, false);
   for (const View& v : views) stop_used[stop_of_photo[v.photo]] = true;
@@ -187,7 +224,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     result.robot[p] = {r[0], r[1], geometry::WrapAngle(r[2])};
   }
   if (options.compute_uncertainty) {
-    MarkerSigmas(problem, solved, marker, placed, result.markers);
+    MarkerSigmas(*problem, solved, marker, placed, result.markers);
   }
   FinishSigmas(summary, result.markers);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -44,6 +44,7 @@ struct OptimisationSummary {
   int images = 0;             // photos whose observations were used
   int observations = 0;       // marker views used
   int dropped_ambiguous = 0;  // views left out for ambiguity (joint only)
+  int dropped_outliers = 0;   // views the first solution could not explain (joint only)
   int iterations = 0;         // Levenberg-Marquardt iterations (thesis: summed over the views)
   // Reprojection RMS over every point of the views used, pixels. Initial: the map as built
   // (each node's global pose seen through each photo's estimated camera). Final: thesis, its
@@ -94,6 +95,10 @@ struct JointOptions {
   // commanded angle with this prior (it weighs as much as one pixel of reprojection). An SG90
   // hobby servo, as on the K0073, misses by about a degree. 0 holds the pan as commanded.
   double pan_sd_rad = 1.0 * M_PI / 180.0;
+  // After a solution, views whose reprojection RMS exceeds `outlier_px` are left out and the
+  // rest solved again, at most `outlier_rounds` times. Good views end within a pixel.
+  double outlier_px = 3.0;
+  int outlier_rounds = 2;
   int max_iterations = 100;
   double function_tolerance = 1e-8;
   bool compute_uncertainty = true;  // covariance of the marker positions (costs a few ms)

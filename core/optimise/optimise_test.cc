@@ -279,10 +279,13 @@ TEST(Optimise, JointEstimatesThePanTheServoMissed) {
     e.rms = std::sqrt(e.rms);
     return e;
   };
-  JointOptions held;
+  // Every view kept: held pans leave pixels that the outlier test would otherwise take away.
+  JointOptions estimate;
+  estimate.outlier_rounds = 0;
+  JointOptions held = estimate;
   held.pan_sd_rad = 0.0;
   const OptimisedMap as_commanded = OptimiseJoint(map, scene.options.camera, held);
-  const OptimisedMap estimated = OptimiseJoint(map, scene.options.camera);
+  const OptimisedMap estimated = OptimiseJoint(map, scene.options.camera, estimate);
   EXPECT_TRUE(estimated.summary.converged) << estimated.summary.termination;
   EXPECT_LT(estimated.summary.rms_final_px, 1.0);
   EXPECT_GT(as_commanded.summary.rms_final_px, 2.0 * estimated.summary.rms_final_px);

@@ -28,6 +28,7 @@ json OptimisedMapToJson(const OptimisedMap& result, const map::MarkerMap& map) {
                         {"images", s.images},
                         {"observations", s.observations},
                         {"dropped_ambiguous", s.dropped_ambiguous},
+                        {"dropped_outliers", s.dropped_outliers},
                         {"iterations", s.iterations},
                         {"rms_initial_px", s.rms_initial_px},
                         {"rms_final_px", s.rms_final_px},
