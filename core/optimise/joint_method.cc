@@ -158,9 +158,9 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
           localise::BaseFromCamera(mo.mount, map.Photos()[v.photo].pan_rad).inverse();
       problem->AddResidualBlock(
           new ceres::AutoDiffCostFunction<JointReprojection, 2 * markers::kPointsPerMarker, 3, 1,
-                                          6>(new JointReprojection{
-              camera, T_camera_base.linear(), T_camera_base.translation(), pan_axis,
-              points[v.node], v.observation->points}),
+                                          6>(
+              new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
+                                    pan_axis, points[v.node], v.observation->points}),
           loss.get(), robot[stop_of_photo[v.photo]].data(), &pan_error[v.photo],
           marker[v.node].data());
     }

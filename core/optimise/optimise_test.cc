@@ -296,6 +296,32 @@ TEST(Optimise, JointEstimatesThePanTheServoMissed) {
   EXPECT_LT(e.rms, 0.7 * errors(as_commanded).rms);
 }
 
+// One view with a point 30 px off (a bad detection, in a photo that sees two markers): the
+// joint BA leaves it out after the first solution and places the markers as without it.
+TEST(Optimise, JointLeavesOutAViewItCannotExplain) {
+  map::SyntheticScene scene = map::MakeScene(SceneOptions{});
+  const map::MarkerMap clean = map::BuildMap(scene);
+  size_t photo = scene.photos.size() / 2;
+  while (scene.photos[photo].detections.size() < 2) ++photo;
+  scene.photos[photo].detections.front().points[0].x() += 30.0;
+  const map::MarkerMap map = map::BuildMap(scene);
+  JointOptions options;
+  options.max_ambiguity = 1.0;  // as `otslam run` does: the spoilt view is a near-frontal one
+  JointOptions keep_all = options;
+  keep_all.outlier_rounds = 0;
+  const OptimisedMap kept = OptimiseJoint(map, scene.options.camera, keep_all);
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera, options);
+  EXPECT_EQ(kept.summary.dropped_outliers, 0);
+  EXPECT_EQ(result.summary.dropped_outliers, 1);
+  EXPECT_EQ(result.summary.observations, kept.summary.observations - 1);
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  EXPECT_GT(kept.summary.rms_final_px, 1.0);
+  const double without =
+      ResultErrors(scene, clean, OptimiseJoint(clean, scene.options.camera, options)).rms;
+  EXPECT_NEAR(ResultErrors(scene, map, result).rms, without, 0.002);
+  EXPECT_GT(ResultErrors(scene, map, kept).rms, ResultErrors(scene, map, result).rms);
+}
+
 TEST(Optimise, EmptyMapsGiveEmptyResults) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const map::MarkerMap empty{map::MapOptions{}};
