@@ -60,6 +60,9 @@ Outcome Characterize(const std::vector<std::string>& args) {
   } catch (const CLI::ParseError& e) {
     outcome.exit_code = kExitBadInput;
     std::fprintf(stderr, "%s\n", e.what());
+  } catch (const io::InputError& e) {  // as main() maps it
+    outcome.exit_code = kExitBadInput;
+    std::fprintf(stderr, "otslam: %s\n", e.what());
   }
   outcome.errors = ::testing::internal::GetCapturedStderr();
   outcome.output = ::testing::internal::GetCapturedStdout();
@@ -92,15 +95,12 @@ TEST(CharacterizeOnARealRobot, WithoutAnOverheadCameraSaysWhatItNeeds) {
 
 TEST(CharacterizeOnARealRobot, ABadCalibrationFileIsNamed) {
   const std::string file = OTSLAM_SOURCE_DIR "/README.md";  // not a calibration
-  try {
-    const Outcome out =
-        Characterize({"--backend", "pi", "--overhead-camera", std::to_string(kNoSuchCamera),
-                      "--overhead-calibration", file});
-    FAIL() << "no error; exit " << out.exit_code << ": " << out.errors;
-  } catch (const io::InputError& e) {
-    // main() prints it and exits 2 (tests/cli_bad_input_test.cc checks that mapping).
-    EXPECT_THAT(e.what(), HasSubstr(file));
-  }
+  const Outcome out = Characterize({"--backend", "pi", "--overhead-camera",
+                                    std::to_string(kNoSuchCamera), "--overhead-calibration", file});
+  EXPECT_EQ(out.exit_code, kExitBadInput);
+  EXPECT_THAT(out.errors, HasSubstr("otslam: " + file + ":"));
+  EXPECT_THAT(out.errors, Not(HasSubstr("/dev/video")));  // stopped at the file, before the camera
+  EXPECT_EQ(out.robots_opened, 0);
 }
 
 TEST(CharacterizeOnARealRobot, OptionsThatCannotWorkAreRefused) {
