@@ -7,7 +7,11 @@
 // With --quality it measures the quality bars on our detector instead, with the full
 // counts (the ctest suite detector_quality_test runs the same sweeps on fewer photos); with
 // --dump FOLDER it also writes each missed marker (and each with a point error above 0.3 px at
-// noise 2) cut out of its photo, enlarged, and prints what it was.
+// noise 2) cut out of its photo, enlarged, and prints what it was. With --detections FILE it
+// times nothing: it writes every detection of ours, all numbers as exact hex floats, on the
+// benchmark's frames (drawn with each detector's bitmaps: the peers' frames exercise the reject
+// paths) and on any PNG photos named after the options, so that a speed-up of the detector can
+// be checked to change no output bit (diff the files written before and after it).
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
@@ -22,9 +26,11 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/io/atomic_file.h"
 #include "core/markers/detector.h"
 #include "tests/support/detection_scoring.h"
 #include "tests/support/detector_quality.h"
@@ -120,6 +126,29 @@ std::vector<Quad> OurQuads(const std::vector<markers::MarkerDetection>& found) {
   return out;
 }
 
+// One line per detection, every number exact ("%a"), under a header line naming the photo.
+void AppendDetections(const std::string& photo, const std::vector<markers::MarkerDetection>& found,
+                      std::string* out) {
+  char buffer[64];
+  auto number = [&](double v) {
+    std::snprintf(buffer, sizeof buffer, " %a", v);
+    *out += buffer;
+  };
+  *out += photo + ": " + std::to_string(found.size()) + "\n";
+  for (const auto& d : found) {
+    *out += "  id " + std::to_string(d.id) + " index " + std::to_string(d.index_in_photo) + ":";
+    for (const auto& p : d.points) number(p.x()), number(p.y());
+    number(d.centroid.x()), number(d.centroid.y());
+    for (const auto* pose : {&d.T_camera_marker, d.alternative ? &*d.alternative : nullptr}) {
+      if (!pose) continue;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) number(pose->matrix()(r, c));
+    }
+    number(d.rms_px), number(d.ambiguity);
+    *out += "\n";
+  }
+}
+
 }  // namespace
 
 // Writes each case's marker, cut out of the photo with its quiet zone and enlarged 4x, to
@@ -178,15 +207,25 @@ int main(int argc, char** argv) {
   int repeat = 3;
   uint32_t seed = 1;
   bool quality = false;
-  std::string dump;
+  std::string dump, detections_file;
+  std::vector<std::string> photos;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quality")) quality = true;
-    if (i + 1 < argc && !std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
-    if (i + 1 < argc && !std::strcmp(argv[i], "--dump")) dump = argv[i + 1];
-    if (i + 1 < argc && !std::strcmp(argv[i], "--repeat"))
-      repeat = std::max(1, std::atoi(argv[i + 1]));
-    if (i + 1 < argc && !std::strcmp(argv[i], "--seed"))
-      seed = static_cast<uint32_t>(std::atoi(argv[i + 1]));
+    const bool has_value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--quality")) {
+      quality = true;
+    } else if (has_value && !std::strcmp(argv[i], "--frames")) {
+      frames = std::atoi(argv[++i]);
+    } else if (has_value && !std::strcmp(argv[i], "--dump")) {
+      dump = argv[++i];
+    } else if (has_value && !std::strcmp(argv[i], "--detections")) {
+      detections_file = argv[++i];
+    } else if (has_value && !std::strcmp(argv[i], "--repeat")) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (has_value && !std::strcmp(argv[i], "--seed")) {
+      seed = static_cast<uint32_t>(std::atoi(argv[++i]));
+    } else {
+      photos.push_back(argv[i]);
+    }
   }
   cv::setNumThreads(1);
   const camera::CameraModel camera = camera::ThesisCamera();
@@ -195,7 +234,6 @@ int main(int argc, char** argv) {
 
   // Ours: IDs 1..4 cycling, so every frame repeats some.
   Peer ours{"otslam order-type (ours)", {}, {}, {}, {}, {}};
-  markers::DetectorStageTimes stage_sum;
   std::vector<double> stage_ms[8];
   std::vector<double> candidates;  // quads refined per frame
   for (int k = 0; k < kPerFrame; ++k) {
@@ -285,6 +323,7 @@ int main(int argc, char** argv) {
   peers.push_back(apriltag_peer(2.0f));
   peers.push_back(std::move(aruco));
 
+  std::string detections;           // with --detections
   test_support::LayoutRange range;  // sides 33-103 px, tilt up to 55 degrees
   for (int f = 0; f < frames; ++f) {
     std::mt19937 rng(seed * 7919 + f);
@@ -300,6 +339,13 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < poses.size(); ++k)
         placed.push_back({peer.ids[k], peer.art[k], 0.1, poses[k]});
       const test_support::Scene scene = test_support::RenderScene(camera, placed, options);
+      if (!detections_file.empty()) {
+        AppendDetections(
+            "frame " + std::to_string(f) + " " + peer.name,
+            markers::DetectMarkers(scene.image, camera, markers::DefaultDetectorOptions()),
+            &detections);
+        continue;
+      }
       std::vector<Quad> quads;
       double wall = 1e18, cpu = 1e18;
       for (int r = 0; r < repeat; ++r) {
@@ -316,6 +362,22 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (!detections_file.empty()) {
+    for (const std::string& photo : photos) {
+      const cv::Mat image = cv::imread(photo, cv::IMREAD_GRAYSCALE);
+      if (image.empty()) {
+        std::fprintf(stderr, "detector_bench: cannot read %s\n", photo.c_str());
+        return 2;
+      }
+      AppendDetections(photo,
+                       markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions()),
+                       &detections);
+    }
+    io::WriteFileAtomically(detections_file, detections);
+    std::printf("%s: our detections on %d frames x %zu bitmap sets and %zu photos\n",
+                detections_file.c_str(), frames, peers.size(), photos.size());
+    return 0;
+  }
   std::printf(
       "%d frames of 640x480, %d markers each (side 33-103 px, tilt 0-55 deg, blur 0.5-1.0 px,\n"
       "noise 2-5 grey levels, gain field, clutter), one thread, seed %u; times are the least of\n"

@@ -4,6 +4,7 @@ target_sources(otslam_core PRIVATE
 otslam_test(core_markers_test SOURCES marker_model_test.cc order_type_test.cc pose_test.cc
             LINK otslam_core opencv_imgcodecs)
 otslam_test(core_detector_test SOURCES detector_test.cc square_interior_test.cc
+            local_threshold_test.cc
             LINK otslam_core otslam_test_support opencv_imgcodecs)
 otslam_test(core_detector_quality_test SOURCES detector_quality_test.cc
             LINK otslam_test_support LABELS quality)

@@ -326,30 +326,34 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
   DetectorStageTimes& t = times ? *times : local;
   t = DetectorStageTimes{};
 
+  // Buffers kept from one photo to the next (per thread): photos keep their size.
+  thread_local cv::Mat grey_buffer, search_buffer, dark;
+  thread_local std::vector<std::vector<cv::Point>> contours;
+  thread_local std::vector<cv::Vec4i> hierarchy;
+
   auto start = Clock::now();
-  cv::Mat grey;
+  cv::Mat grey = image;
   if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  } else {
-    grey = image;
+    cv::cvtColor(image, grey_buffer, cv::COLOR_BGR2GRAY);
+    grey = grey_buffer;
   }
   t.grey_ms = MsSince(start);
 
   start = Clock::now();
   cv::Mat search = grey;
   if (options.decimate > 1) {
-    cv::resize(grey, search, cv::Size(grey.cols / options.decimate, grey.rows / options.decimate),
-               0, 0, cv::INTER_AREA);
+    cv::resize(grey, search_buffer,
+               cv::Size(grey.cols / options.decimate, grey.rows / options.decimate), 0, 0,
+               cv::INTER_AREA);
+    search = search_buffer;
   }
   t.decimate_ms = MsSince(start);
 
   start = Clock::now();
-  const cv::Mat dark = ThresholdDark(search, {options.tile_px, options.min_contrast});
+  ThresholdDark(search, {options.tile_px, options.min_contrast}, &dark);
   t.threshold_ms = MsSince(start);
 
   start = Clock::now();
-  std::vector<std::vector<cv::Point>> contours;
-  std::vector<cv::Vec4i> hierarchy;
   cv::findContours(dark, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
   t.contours_ms = MsSince(start);
 

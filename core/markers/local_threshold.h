@@ -18,5 +18,7 @@ struct LocalThresholdOptions {
 // 255 where `grey` (CV_8UC1) is darker than its local threshold, 0 elsewhere. An image with no
 // contrast anywhere comes out all 0.
 cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options);
+// The same into `dark`, reusing its buffer when it has the size already (the detector's).
+void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv::Mat* dark);
 
 }  // namespace otslam::markers
