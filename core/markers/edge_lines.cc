@@ -85,18 +85,19 @@ const UndistortionGrid& CachedUndistortionGrid(const camera::CameraModel& camera
 
 namespace {
 
-// Edge points from profiles across the segment a -> b, `to_light` pointing from the dark side to
-// the light side. Each profile's edge is where it crosses the mid-grey between its dark and light
-// extremes around the steepest rise (exact for a step blurred by any symmetric kernel).
-std::vector<EdgePoint> SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid,
-                                  const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                  const Eigen::Vector2d& to_light, double margin_a_px,
-                                  double margin_b_px, double search_px, double spacing_px,
-                                  double min_gradient) {
-  std::vector<EdgePoint> points;
+// Edge points (into `points`) from profiles across the segment a -> b, `to_light` pointing from
+// the dark side to the light side. Each profile's edge is where it crosses the mid-grey between
+// its dark and light extremes around the steepest rise (exact for a step blurred by any
+// symmetric kernel).
+void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::Vector2d& a,
+                const Eigen::Vector2d& b, const Eigen::Vector2d& to_light, double margin_a_px,
+                double margin_b_px, double search_px, double spacing_px, double min_gradient,
+                std::vector<EdgePoint>* points_out) {
+  std::vector<EdgePoint>& points = *points_out;
+  points.clear();
   const double length = (b - a).norm();
   const double span = length - margin_a_px - margin_b_px;
-  if (!(span >= 1.0)) return points;
+  if (!(span >= 1.0)) return;
   const Eigen::Vector2d dir = (b - a) / length;
   constexpr double kStep = 0.5;  // along the profile, pixels
   constexpr int kMaxHalf = 16;
@@ -139,24 +140,28 @@ std::vector<EdgePoint> SampleEdge(const cv::Mat& grey, const UndistortionGrid& g
     const double offset = (j + (mid - profile[j]) / (profile[j + 1] - profile[j]) - half) * kStep;
     points.push_back({grid.Lookup(base + offset * to_light), light - dark});
   }
-  return points;
 }
 
 // The weighted principal line after dropping profiles caught by texture or a neighbouring edge;
 // nullopt if what is left is not straight (RMS above max_rms_px), such as the rim of a hole.
-std::optional<EdgeLine> RobustLine(std::vector<EdgePoint> points, double px_per_unit,
+std::optional<EdgeLine> RobustLine(const std::vector<EdgePoint>& points, double px_per_unit,
                                    double max_rms_px) {
   if (points.size() < 3) return std::nullopt;
   std::optional<EdgeLine> line = WeightedPrincipalLine(points);
   if (!line) return std::nullopt;
-  std::vector<double> residuals;
+  thread_local std::vector<double> residuals_buffer, sorted_buffer;  // kept between calls
+  thread_local std::vector<EdgePoint> kept_buffer;
+  std::vector<double>& residuals = residuals_buffer;
+  std::vector<double>& sorted = sorted_buffer;
+  std::vector<EdgePoint>& kept = kept_buffer;
+  residuals.clear();
   for (const auto& p : points) {
     residuals.push_back(std::abs(line->normal.dot(p.xy) - line->offset) * px_per_unit);
   }
-  std::vector<double> sorted = residuals;
+  sorted = residuals;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double limit = std::max(0.2, 3.0 * 1.4826 * sorted[sorted.size() / 2]);
-  std::vector<EdgePoint> kept;
+  kept.clear();
   for (size_t i = 0; i < points.size(); ++i) {
     if (residuals[i] <= limit) kept.push_back(points[i]);
   }
@@ -192,21 +197,21 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const double px_per_unit = grid.camera().fx;
   // Pass 1 finds the edge near the coarse outline; pass 2 samples densely across the fitted
   // line with short profiles that see nothing but this edge.
-  const std::optional<EdgeLine> coarse =
-      RobustLine(SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px,
-                            1.0, options.min_gradient),
-                 px_per_unit, 2.0 * options.max_rms_px);
+  thread_local std::vector<EdgePoint> points_buffer;  // kept between calls
+  std::vector<EdgePoint>& points = points_buffer;
+  SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px, 1.0,
+             options.min_gradient, &points);
+  const std::optional<EdgeLine> coarse = RobustLine(points, px_per_unit, 2.0 * options.max_rms_px);
   if (!coarse) return std::nullopt;
   const Eigen::Vector2d a2 = ProjectOntoLine(grid, *coarse, a);
   const Eigen::Vector2d b2 = ProjectOntoLine(grid, *coarse, b);
   const Eigen::Vector2d dir2 = (b2 - a2).normalized();
   const Eigen::Vector2d left2(dir2.y(), -dir2.x());
   const Eigen::Vector2d to_light2 = left2.dot(to_light) > 0.0 ? left2 : Eigen::Vector2d(-left2);
-  const std::optional<EdgeLine> fine = RobustLine(
-      SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
-                 std::min(options.search_px, options.refine_search_px), 0.5, options.min_gradient),
-      px_per_unit, options.max_rms_px);
-  return fine;
+  SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
+             std::min(options.search_px, options.refine_search_px), 0.5, options.min_gradient,
+             &points);
+  return RobustLine(points, px_per_unit, options.max_rms_px);
 }
 
 std::optional<Eigen::Vector2d> Intersect(const EdgeLine& a, const EdgeLine& b) {

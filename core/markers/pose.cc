@@ -127,7 +127,7 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
                              const camera::CameraModel& camera, int max_iterations) {
   Eigen::Matrix3d r = initial.linear();
   Eigen::Vector3d t = initial.translation();
-  Eigen::VectorXd residual, plus, minus;
+  Eigen::VectorXd residual, plus, minus, candidate;
   if (!Residuals(points, r, t, camera, &residual)) return initial;
   double cost = residual.squaredNorm();
   double lambda = 1e-3;
@@ -164,13 +164,12 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
                           : Eigen::Matrix3d::Identity()) *
           r;
       const Eigen::Vector3d t_new = t + delta.tail<3>();
-      Eigen::VectorXd candidate;
       if (Residuals(points, r_new, t_new, camera, &candidate) && candidate.squaredNorm() < cost) {
         const double gain = cost - candidate.squaredNorm();
         r = r_new;
         t = t_new;
-        residual = candidate;
-        cost = candidate.squaredNorm();
+        residual.swap(candidate);
+        cost = residual.squaredNorm();
         lambda = std::max(lambda * 0.1, 1e-9);
         // A step that gains less than 1e-8 of the cost moves the pose by far less than the
         // points' noise can tell: converged.

@@ -41,13 +41,15 @@ std::optional<std::array<Eigen::Vector2d, 3>> StraightenedTriangle(
     const std::vector<Eigen::Vector2d>& outline, const std::array<Eigen::Vector2d, 3>& v,
     double max_distance) {
   const Eigen::Vector2d inside = (v[0] + v[1] + v[2]) / 3.0;
+  thread_local std::vector<Eigen::Vector2d> points_buffer;  // kept between calls
+  std::vector<Eigen::Vector2d>& points = points_buffer;
   std::array<Eigen::Vector3d, 3> lines;  // (n, d): n . x = d, n pointing out of the triangle
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector2d a = v[k], b = v[(k + 1) % 3];
     const Eigen::Vector2d dir = (b - a).normalized();
     const double length = (b - a).norm();
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    std::vector<Eigen::Vector2d> points;
+    points.clear();
     for (const Eigen::Vector2d& p : outline) {
       const double t = (p - a).dot(dir) / length;
       if (t < 0.15 || t > 0.85 || std::abs(Cross(dir, p - a)) > max_distance) continue;
@@ -95,13 +97,19 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   // Pixel positions exactly every kStep samples, bilinear in between (the lens is smooth).
   constexpr int kStep = 8;
   const int nodes = (n - 1 + kStep - 1) / kStep + 1;
-  std::vector<Eigen::Vector2d> node(nodes * nodes);
+  // Buffers kept from one square to the next (per thread).
+  thread_local std::vector<Eigen::Vector2d> node_buffer, outline_buffer;
+  thread_local std::vector<double> paper_buffer;
+  thread_local cv::Mat map, patch, binary;
+  thread_local std::vector<std::vector<cv::Point>> contours;
+  std::vector<Eigen::Vector2d>& node = node_buffer;
+  node.resize(nodes * nodes);
   for (int r = 0; r < nodes; ++r) {
     for (int c = 0; c < nodes; ++c) {
       node[r * nodes + c] = pixel_of_model({(c * kStep + 0.5) * unit, (r * kStep + 0.5) * unit});
     }
   }
-  cv::Mat map(n, n, CV_32FC2);
+  map.create(n, n, CV_32FC2);
   for (int j = 0; j < n; ++j) {
     const int r = std::min(j / kStep, nodes - 2);
     const double fy = (j - r * kStep) / static_cast<double>(kStep);
@@ -116,7 +124,6 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
       out[i] = cv::Vec2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
   }
-  cv::Mat patch;
   cv::remap(grey, patch, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 
   // Ink: a low percentile of the patch (the triangle covers under a fifth of it). Paper: the
@@ -128,7 +135,8 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   }
   int ink = 0;
   for (int count = 0; ink < 255 && (count += histogram[ink]) < n * n * 3 / 10;) ++ink;
-  std::vector<double> paper;
+  std::vector<double>& paper = paper_buffer;
+  paper.clear();
   constexpr int kPerSide = 8;
   const double out_by = 0.12 * kModelSide;
   for (int k = 0; k < kPerSide; ++k) {
@@ -146,14 +154,18 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   constexpr double kMinContrast = 20.0;
   if (light - ink < kMinContrast) return std::nullopt;
 
-  cv::Mat binary;
   cv::threshold(patch, binary, 0.5 * (ink + light), 255, cv::THRESH_BINARY);
-  const int band = static_cast<int>(std::ceil(options.edge_band * n));
-  binary.rowRange(0, band).setTo(0);
-  binary.rowRange(n - band, n).setTo(0);
-  binary.colRange(0, band).setTo(0);
-  binary.colRange(n - band, n).setTo(0);
-  std::vector<std::vector<cv::Point>> contours;
+  // The outer band cleared (plain loops: Mat::setTo on a column range costs more than the rest).
+  const int band = std::min(n, static_cast<int>(std::ceil(options.edge_band * n)));
+  for (int j = 0; j < n; ++j) {
+    uint8_t* row = binary.ptr<uint8_t>(j);
+    if (j < band || j >= n - band) {
+      std::fill(row, row + n, 0);
+    } else {
+      std::fill(row, row + band, 0);
+      std::fill(row + n - band, row + n, 0);
+    }
+  }
   cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const std::vector<cv::Point>* largest = nullptr;
   double largest_area = 0.0;
@@ -166,7 +178,8 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   }
   if (!largest || largest->size() < 3) return std::nullopt;
 
-  std::vector<Eigen::Vector2d> outline;  // sample coordinates
+  std::vector<Eigen::Vector2d>& outline = outline_buffer;  // sample coordinates
+  outline.clear();
   for (const cv::Point& p : *largest) outline.push_back({p.x, p.y});
   const Eigen::Vector2d centre(n / 2.0 - 0.5, n / 2.0 - 0.5);
   std::array<Eigen::Vector2d, 3> v;
@@ -189,12 +202,11 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   InteriorTriangle out;
   for (int k = 0; k < 3; ++k) out.vertices[k] = (v[k] + Eigen::Vector2d(0.5, 0.5)) * unit;
   out.area = 0.5 * std::abs(Cross(v[1] - v[0], v[2] - v[0])) * unit * unit;
+  std::array<Eigen::Vector2d, 3> side;  // unit directions v[k] -> v[k + 1]
+  for (int k = 0; k < 3; ++k) side[k] = (v[(k + 1) % 3] - v[k]).normalized();
   for (const Eigen::Vector2d& p : outline) {
     double nearest = 1e9;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d a = v[k], b = v[(k + 1) % 3];
-      nearest = std::min(nearest, std::abs(Cross((b - a).normalized(), p - a)));
-    }
+    for (int k = 0; k < 3; ++k) nearest = std::min(nearest, std::abs(Cross(side[k], p - v[k])));
     out.outline_deviation = std::max(out.outline_deviation, nearest * unit);
   }
   // The outline runs half a sample inside the boundary: grow it by half a sample all round.
