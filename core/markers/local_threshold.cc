@@ -6,22 +6,17 @@
 #include <vector>
 
 namespace otslam::markers {
+namespace {
 
-cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options) {
-  cv::Mat dark;
-  ThresholdDark(grey, options, &dark);
-  return dark;
-}
-
-void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv::Mat* dark) {
-  assert(grey.type() == CV_8UC1 && options.tile_px > 0);
-  const int t = options.tile_px;
+// The whole threshold for tiles of kTile pixels (0: options.tile_px, read at run time; the
+// detector's 4 is compiled on its own so that the loops over a tile's pixels unroll).
+template <int kTile>
+void ThresholdDarkTiled(const cv::Mat& grey, const LocalThresholdOptions& options, cv::Mat* dark) {
+  const int t = kTile > 0 ? kTile : options.tile_px;
   const int cols = grey.cols, rows = grey.rows;
   const int tiles_x = (cols + t - 1) / t, tiles_y = (rows + t - 1) / t;
+  const int full_tiles_x = cols / t;  // not cut by the image's right edge
   const int n = tiles_x * tiles_y;
-  // Each tile's extremes (the last row and column of tiles may be cut by the image's edge),
-  // then those of its 3x3-tile neighbourhood (clamped at the edges). Per tile row, the rows'
-  // column-wise extremes first: plain loops over bytes that the compiler vectorises.
   // Kept from one image to the next (per thread); raw pointers into them in the loops.
   thread_local std::vector<uint8_t> buffer;
   buffer.resize(6 * static_cast<size_t>(n) + 2 * static_cast<size_t>(cols));
@@ -33,6 +28,10 @@ void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv
   uint8_t* const near_max = near_min + n;
   uint8_t* const column_min = near_max + n;
   uint8_t* const column_max = column_min + cols;
+
+  // Each tile's extremes (the last row and column of tiles may be cut by the image's edge): per
+  // row of tiles, the column-wise extremes of its rows first (plain loops over bytes that the
+  // compiler vectorises), then those of each tile's columns.
   for (int ty = 0; ty < tiles_y; ++ty) {
     const int y0 = ty * t, y1 = std::min(rows, y0 + t);
     const uint8_t* first = grey.ptr<uint8_t>(y0);
@@ -45,59 +44,82 @@ void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv
         column_max[x] = std::max(column_max[x], row[x]);
       }
     }
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      const int x0 = tx * t, x1 = std::min(cols, x0 + t);
-      uint8_t lo = column_min[x0], hi = column_max[x0];
-      for (int x = x0 + 1; x < x1; ++x) {
-        lo = std::min(lo, column_min[x]);
-        hi = std::max(hi, column_max[x]);
+    uint8_t* lo = tile_min + ty * tiles_x;
+    uint8_t* hi = tile_max + ty * tiles_x;
+    for (int tx = 0; tx < full_tiles_x; ++tx) {
+      const uint8_t* cmin = column_min + tx * t;
+      const uint8_t* cmax = column_max + tx * t;
+      uint8_t low = cmin[0], high = cmax[0];
+      for (int k = 1; k < t; ++k) {
+        low = std::min(low, cmin[k]);
+        high = std::max(high, cmax[k]);
       }
-      tile_min[ty * tiles_x + tx] = lo;
-      tile_max[ty * tiles_x + tx] = hi;
+      lo[tx] = low;
+      hi[tx] = high;
+    }
+    if (full_tiles_x < tiles_x) {
+      uint8_t low = column_min[full_tiles_x * t], high = column_max[full_tiles_x * t];
+      for (int x = full_tiles_x * t + 1; x < cols; ++x) {
+        low = std::min(low, column_min[x]);
+        high = std::max(high, column_max[x]);
+      }
+      lo[full_tiles_x] = low;
+      hi[full_tiles_x] = high;
     }
   }
-  // The neighbourhood's extremes: across (three tiles of a row), then down (three rows).
+  // Those of its 3x3-tile neighbourhood, clamped at the edges: across (three tiles of a row),
+  // then down (three rows).
   for (int ty = 0; ty < tiles_y; ++ty) {
     const uint8_t* lo = tile_min + ty * tiles_x;
     const uint8_t* hi = tile_max + ty * tiles_x;
     uint8_t* lo_across = across_min + ty * tiles_x;
     uint8_t* hi_across = across_max + ty * tiles_x;
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      const int left = std::max(0, tx - 1), right = std::min(tiles_x - 1, tx + 1);
-      lo_across[tx] = std::min({lo[left], lo[tx], lo[right]});
-      hi_across[tx] = std::max({hi[left], hi[tx], hi[right]});
+    const int last = tiles_x - 1;
+    lo_across[0] = std::min(lo[0], lo[std::min(1, last)]);
+    hi_across[0] = std::max(hi[0], hi[std::min(1, last)]);
+    for (int tx = 1; tx < last; ++tx) {
+      lo_across[tx] = std::min(std::min(lo[tx - 1], lo[tx]), lo[tx + 1]);
+      hi_across[tx] = std::max(std::max(hi[tx - 1], hi[tx]), hi[tx + 1]);
     }
+    lo_across[last] = std::min(lo[last], lo[std::max(0, last - 1)]);
+    hi_across[last] = std::max(hi[last], hi[std::max(0, last - 1)]);
   }
   for (int ty = 0; ty < tiles_y; ++ty) {
-    const int up = std::max(0, ty - 1) * tiles_x, down = std::min(tiles_y - 1, ty + 1) * tiles_x;
-    const int here = ty * tiles_x;
+    const uint8_t* lo_up = across_min + std::max(0, ty - 1) * tiles_x;
+    const uint8_t* hi_up = across_max + std::max(0, ty - 1) * tiles_x;
+    const uint8_t* lo_here = across_min + ty * tiles_x;
+    const uint8_t* hi_here = across_max + ty * tiles_x;
+    const uint8_t* lo_down = across_min + std::min(tiles_y - 1, ty + 1) * tiles_x;
+    const uint8_t* hi_down = across_max + std::min(tiles_y - 1, ty + 1) * tiles_x;
+    uint8_t* lo = near_min + ty * tiles_x;
+    uint8_t* hi = near_max + ty * tiles_x;
     for (int tx = 0; tx < tiles_x; ++tx) {
-      near_min[here + tx] =
-          std::min({across_min[up + tx], across_min[here + tx], across_min[down + tx]});
-      near_max[here + tx] =
-          std::max({across_max[up + tx], across_max[here + tx], across_max[down + tx]});
+      lo[tx] = std::min(std::min(lo_up[tx], lo_here[tx]), lo_down[tx]);
+      hi[tx] = std::max(std::max(hi_up[tx], hi_here[tx]), hi_down[tx]);
     }
   }
 
-  // Thresholds of contrasty tiles, then a breadth-first spread into the flat ones (the queue
-  // holds tile coordinates: no division per step).
-  struct Tile {
-    int x, y;
-  };
-  thread_local std::vector<int> threshold_buffer;
-  thread_local std::vector<Tile> queue_buffer;
+  // Thresholds of contrasty tiles, then a breadth-first spread into the flat ones. The grid of
+  // thresholds has a frame of one tile around it that counts as set, so a step needs no bounds
+  // checks; the queue holds grid indices.
+  const int stride = tiles_x + 2;
+  thread_local std::vector<int> threshold_buffer, queue_buffer;
   std::vector<int>& threshold = threshold_buffer;
-  std::vector<Tile>& queue = queue_buffer;
-  threshold.assign(n, -1);
+  std::vector<int>& queue = queue_buffer;
+  threshold.assign(static_cast<size_t>(stride) * (tiles_y + 2), 0);
   queue.clear();
   queue.reserve(n);
   for (int ty = 0; ty < tiles_y; ++ty) {
+    int* cell = threshold.data() + (ty + 1) * stride + 1;
+    const uint8_t* lo = near_min + ty * tiles_x;
+    const uint8_t* hi = near_max + ty * tiles_x;
     for (int tx = 0; tx < tiles_x; ++tx) {
-      const int i = ty * tiles_x + tx;
-      const int low = near_min[i], high = near_max[i];
+      const int low = lo[tx], high = hi[tx];
       if (high - low >= options.min_contrast) {
-        threshold[i] = (low + high + 1) / 2;
-        queue.push_back({tx, ty});
+        cell[tx] = (low + high + 1) / 2;
+        queue.push_back((ty + 1) * stride + tx + 1);
+      } else {
+        cell[tx] = -1;
       }
     }
   }
@@ -106,31 +128,50 @@ void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv
     dark->setTo(0);
     return;
   }
+  int* const grid = threshold.data();
   for (size_t head = 0; head < queue.size(); ++head) {
-    const int tx = queue[head].x, ty = queue[head].y;
-    const int from = threshold[ty * tiles_x + tx];
-    const Tile neighbours[4] = {{tx - 1, ty}, {tx + 1, ty}, {tx, ty - 1}, {tx, ty + 1}};
-    for (const Tile& nb : neighbours) {
-      if (nb.x < 0 || nb.x >= tiles_x || nb.y < 0 || nb.y >= tiles_y) continue;
-      const int j = nb.y * tiles_x + nb.x;
-      if (threshold[j] >= 0) continue;
-      threshold[j] = from;
-      queue.push_back(nb);
+    const int i = queue[head];
+    const int from = grid[i];
+    for (const int j : {i - 1, i + 1, i - stride, i + stride}) {  // left, right, up, down
+      if (grid[j] >= 0) continue;
+      grid[j] = from;
+      queue.push_back(j);
     }
   }
   // Every pixel against its tile's threshold (at most 255, so it fits 8 bits), a tile row's
   // thresholds spread over the pixels of a row first.
   uint8_t* const row_threshold = column_min;  // free again
   for (int ty = 0; ty < tiles_y; ++ty) {
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      const uint8_t value = static_cast<uint8_t>(threshold[ty * tiles_x + tx]);
-      for (int x = tx * t; x < std::min(cols, tx * t + t); ++x) row_threshold[x] = value;
+    const int* cell = grid + (ty + 1) * stride + 1;
+    for (int tx = 0; tx < full_tiles_x; ++tx) {
+      const uint8_t value = static_cast<uint8_t>(cell[tx]);
+      for (int k = 0; k < t; ++k) row_threshold[tx * t + k] = value;
+    }
+    for (int x = full_tiles_x * t; x < cols; ++x) {
+      row_threshold[x] = static_cast<uint8_t>(cell[full_tiles_x]);
     }
     for (int y = ty * t; y < std::min(rows, ty * t + t); ++y) {
       const uint8_t* in = grey.ptr<uint8_t>(y);
       uint8_t* out = dark->ptr<uint8_t>(y);
       for (int x = 0; x < cols; ++x) out[x] = in[x] < row_threshold[x] ? 255 : 0;
     }
+  }
+}
+
+}  // namespace
+
+cv::Mat ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options) {
+  cv::Mat dark;
+  ThresholdDark(grey, options, &dark);
+  return dark;
+}
+
+void ThresholdDark(const cv::Mat& grey, const LocalThresholdOptions& options, cv::Mat* dark) {
+  assert(grey.type() == CV_8UC1 && options.tile_px > 0);
+  if (options.tile_px == 4) {
+    ThresholdDarkTiled<4>(grey, options, dark);
+  } else {
+    ThresholdDarkTiled<0>(grey, options, dark);
   }
 }
 

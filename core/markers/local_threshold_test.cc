@@ -81,7 +81,8 @@ TEST(ThresholdDark, EqualsTheMorphologyFormulation) {
   std::mt19937 rng(5);
   for (int tile : {4, 2, 8}) {
     for (int min_contrast : {40, 24, 1}) {
-      for (const cv::Size size : {cv::Size(320, 240), cv::Size(77, 53), cv::Size(16, 17)}) {
+      for (const cv::Size size :
+           {cv::Size(320, 240), cv::Size(77, 53), cv::Size(16, 17), cv::Size(5, 23)}) {
         const LocalThresholdOptions options{tile, min_contrast};
         const cv::Mat image = TestImage(size.width, size.height, rng);
         const cv::Mat expected = MorphologyThresholdDark(image, options);
@@ -90,7 +91,9 @@ TEST(ThresholdDark, EqualsTheMorphologyFormulation) {
         EXPECT_EQ(cv::countNonZero(expected != dark), 0)
             << "tile " << tile << " contrast " << min_contrast << " size " << size;
         EXPECT_EQ(cv::countNonZero(ThresholdDark(image, options) != expected), 0);
-        EXPECT_GT(cv::countNonZero(expected), 0);
+        if (size.area() > 1000) {
+          EXPECT_GT(cv::countNonZero(expected), 0);  // not vacuous
+        }
       }
     }
   }
