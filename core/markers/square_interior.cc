@@ -109,18 +109,28 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
       node[r * nodes + c] = pixel_of_model({(c * kStep + 0.5) * unit, (r * kStep + 0.5) * unit});
     }
   }
-  map.create(n, n, CV_32FC2);
-  for (int j = 0; j < n; ++j) {
-    const int r = std::min(j / kStep, nodes - 2);
-    const double fy = (j - r * kStep) / static_cast<double>(kStep);
-    cv::Vec2f* out = map.ptr<cv::Vec2f>(j);
+  // Along each row of nodes first (the same for every sample row between two node rows), then
+  // down between the two rows of nodes.
+  thread_local std::vector<Eigen::Vector2d> along_buffer;
+  std::vector<Eigen::Vector2d>& along = along_buffer;
+  along.resize(static_cast<size_t>(nodes) * n);
+  for (int r = 0; r < nodes; ++r) {
     for (int i = 0; i < n; ++i) {
       const int c = std::min(i / kStep, nodes - 2);
       const double fx = (i - c * kStep) / static_cast<double>(kStep);
       const Eigen::Vector2d* n0 = &node[r * nodes + c];
-      const Eigen::Vector2d* n1 = n0 + nodes;
-      const Eigen::Vector2d p =
-          (1.0 - fy) * ((1.0 - fx) * n0[0] + fx * n0[1]) + fy * ((1.0 - fx) * n1[0] + fx * n1[1]);
+      along[r * n + i] = (1.0 - fx) * n0[0] + fx * n0[1];
+    }
+  }
+  map.create(n, n, CV_32FC2);
+  for (int j = 0; j < n; ++j) {
+    const int r = std::min(j / kStep, nodes - 2);
+    const double fy = (j - r * kStep) / static_cast<double>(kStep);
+    const Eigen::Vector2d* top = &along[r * n];
+    const Eigen::Vector2d* bottom = top + n;
+    cv::Vec2f* out = map.ptr<cv::Vec2f>(j);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = (1.0 - fy) * top[i] + fy * bottom[i];
       out[i] = cv::Vec2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
   }
