@@ -9,6 +9,15 @@
 namespace otslam::markers {
 namespace {
 
+// Grey levels as doubles: a load instead of an integer conversion per pixel read.
+struct GreyLevels {
+  double value[256];
+  constexpr GreyLevels() : value() {
+    for (int i = 0; i < 256; ++i) value[i] = i;
+  }
+};
+constexpr GreyLevels kGreyLevels;
+
 // Bilinear grey value; the caller keeps p inside [0, cols-1] x [0, rows-1].
 inline double Sample(const cv::Mat& grey, double x, double y) {
   const int x0 = std::min(static_cast<int>(x), grey.cols - 2);
@@ -16,7 +25,9 @@ inline double Sample(const cv::Mat& grey, double x, double y) {
   const double fx = x - x0, fy = y - y0;
   const uint8_t* r0 = grey.ptr<uint8_t>(y0) + x0;
   const uint8_t* r1 = r0 + grey.step[0];
-  return (1.0 - fy) * ((1.0 - fx) * r0[0] + fx * r0[1]) + fy * ((1.0 - fx) * r1[0] + fx * r1[1]);
+  const double* level = kGreyLevels.value;
+  return (1.0 - fy) * ((1.0 - fx) * level[r0[0]] + fx * level[r0[1]]) +
+         fy * ((1.0 - fx) * level[r1[0]] + fx * level[r1[1]]);
 }
 
 struct EdgePoint {

@@ -136,11 +136,19 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
   // Left perturbation: R <- exp(w) R, t <- t + dt. Central differences, steps well above
   // rounding and well below the curvature scale (radians; metres relative to the distance).
   const double step_w = 1e-6, step_t = 1e-6 * std::max(t.norm(), 1e-3);
+  // The small rotations about each axis, both signs (the same in every iteration).
+  Eigen::Matrix3d turn[3][2];
+  for (int k = 0; k < 3; ++k) {
+    for (int s = 0; s < 2; ++s) {
+      turn[k][s] = Eigen::AngleAxisd((s == 0 ? 1.0 : -1.0) * step_w, Eigen::Vector3d::Unit(k))
+                       .toRotationMatrix();
+    }
+  }
   auto perturbed = [&](int k, double sign, Eigen::VectorXd* out) {
     Eigen::Matrix3d rk = r;
     Eigen::Vector3d tk = t;
     if (k < 3) {
-      rk = Eigen::AngleAxisd(sign * step_w, Eigen::Vector3d::Unit(k)) * r;
+      rk = turn[k][sign > 0.0 ? 0 : 1] * r;
     } else {
       tk[k - 3] += sign * step_t;
     }
