@@ -16,6 +16,13 @@ constexpr double kDeg = 180.0 / M_PI;
 // Markers this much nearer than the reference are not on the wall ahead.
 constexpr double kSameWallDepthM = 0.15;
 
+// No pixel reached `level`: the photo saw no light.
+bool IsBlack(const cv::Mat& image, int level) {
+  double brightest = 0.0;
+  cv::minMaxLoc(image.reshape(1), nullptr, &brightest);
+  return brightest < level;
+}
+
 }  // namespace
 
 const char* PoseSourceName(PoseSource source) {
@@ -155,7 +162,8 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   // photos in order.
   if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
-  for (int retake = 0; shot.ok() && IsBlack(shot->image) && retake < options_.black_retakes;
+  for (int retake = 0;
+       shot.ok() && IsBlack(shot->image, options_.black_level) && retake < options_.black_retakes;
        ++retake) {
     LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_
                             << " saw no light; taking it again");
@@ -175,12 +183,6 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
                        << photo.detections.size() << " markers, pan " << std::lround(pan_rad * kDeg)
                        << " deg");
   return true;
-}
-
-bool Explorer::IsBlack(const cv::Mat& image) const {
-  double brightest = 0.0;
-  cv::minMaxLoc(image.reshape(1), nullptr, &brightest);
-  return brightest < options_.black_level;
 }
 
 bool Explorer::TakePhoto(Facts& facts) {

@@ -99,7 +99,6 @@ class Explorer {
   bool Evade();
 
   bool Capture(State state, double pan_rad, PhotoRecord& photo);
-  bool IsBlack(const cv::Mat& image) const;
   bool Drive(hal::Motion motion, double seconds);
   bool Fail(const std::string& what, const hal::Status& status);
   std::vector<size_t> Emit(const PhotoRecord& photo);

@@ -73,8 +73,6 @@ void MarkerSigmas(ceres::Problem& problem, const ceres::Solver::Summary& solved,
   }
 }
 
-}  // namespace
-
 // The views whose nodes a chain of shared stops links to the origin, and those nodes.
 std::vector<View> LinkedViews(const std::vector<View>& views, int n_nodes,
                               const std::vector<int>& stop_of_photo, int n_stops,
@@ -86,6 +84,8 @@ std::vector<View> LinkedViews(const std::vector<View>& views, int n_nodes,
   }
   return out;
 }
+
+}  // namespace
 
 OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel& camera,
                            const JointOptions& options) {

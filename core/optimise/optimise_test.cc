@@ -18,16 +18,17 @@ struct PositionErrors {
   double max = 0.0;
 };
 
-// Marker position errors (3D, metres) against the scene's truth in M.
-template <typename Pose>
-PositionErrors ErrorsOf(const SyntheticScene& scene, const map::MarkerMap& map, Pose pose_of) {
+// Marker position errors (3D, metres) against the scene's truth in M; `true_marker_of` gives
+// a node's index into scene.markers.
+template <typename Pose, typename Truth>
+PositionErrors ErrorsOf(const SyntheticScene& scene, const map::MarkerMap& map, Pose pose_of,
+                        Truth true_marker_of) {
   PositionErrors e;
   int n = 0;
   for (const map::MarkerNode& node : map.Nodes()) {
     const Eigen::Isometry3d* pose = pose_of(node);
     if (!pose) continue;
-    const Eigen::Vector3d truth =
-        scene.markers[map::TrueMarkerOf(scene, node)].T_map_marker.translation();
+    const Eigen::Vector3d truth = scene.markers[true_marker_of(node)].T_map_marker.translation();
     const double d = (pose->translation() - truth).norm();
     e.rms += d * d;
     e.max = std::max(e.max, d);
@@ -38,15 +39,26 @@ PositionErrors ErrorsOf(const SyntheticScene& scene, const map::MarkerMap& map, 
 }
 
 PositionErrors MapErrors(const SyntheticScene& scene, const map::MarkerMap& map) {
-  return ErrorsOf(scene, map, [](const map::MarkerNode& n) { return &n.T_map_marker; });
+  return ErrorsOf(
+      scene, map, [](const map::MarkerNode& n) { return &n.T_map_marker; },
+      [&](const map::MarkerNode& n) { return map::TrueMarkerOf(scene, n); });
 }
 
+// `truth_of_photo`, when given, names the true marker of each node's first photo (maps built
+// from photos of one detection each); otherwise the scene's own photos tell.
 PositionErrors ResultErrors(const SyntheticScene& scene, const map::MarkerMap& map,
-                            const OptimisedMap& result) {
-  return ErrorsOf(scene, map, [&](const map::MarkerNode& n) -> const Eigen::Isometry3d* {
-    const OptimisedMarker* m = result.Find(n.key);
-    return m ? &m->T_map_marker : nullptr;
-  });
+                            const OptimisedMap& result,
+                            const std::map<int, int>* truth_of_photo = nullptr) {
+  return ErrorsOf(
+      scene, map,
+      [&](const map::MarkerNode& n) -> const Eigen::Isometry3d* {
+        const OptimisedMarker* m = result.Find(n.key);
+        return m ? &m->T_map_marker : nullptr;
+      },
+      [&](const map::MarkerNode& n) {
+        return truth_of_photo ? truth_of_photo->at(n.observations.front().photo)
+                              : map::TrueMarkerOf(scene, n);
+      });
 }
 
 TEST(Optimise, OptionsAreChecked) {
@@ -205,14 +217,7 @@ TEST(Optimise, PhotosOfOneStopShareTheRobotPose) {
   EXPECT_TRUE(result.unplaced_keys.empty());
   EXPECT_EQ(result.summary.markers, static_cast<int>(known.Nodes().size()));
   EXPECT_LT(result.summary.rms_final_px, 1.0);
-  double worst = 0.0;
-  for (const OptimisedMarker& m : result.markers) {
-    const int truth = truth_of_photo.at(known.FindNode(m.key)->observations.front().photo);
-    worst = std::max(
-        worst,
-        (m.T_map_marker.translation() - scene.markers[truth].T_map_marker.translation()).norm());
-  }
-  EXPECT_LE(worst, 0.05);
+  EXPECT_LE(ResultErrors(scene, known, result, &truth_of_photo).max, 0.05);
   for (size_t p = 1; p < known.Photos().size(); ++p) {
     if (known.Photos()[p].stop != known.Photos()[p - 1].stop) continue;
     EXPECT_EQ(result.robot[p].x, result.robot[p - 1].x) << "photo " << p;
@@ -267,18 +272,6 @@ TEST(Optimise, JointEstimatesThePanTheServoMissed) {
   const SyntheticScene scene = map::MakeScene(SceneOptions{});
   std::map<int, int> truth_of_photo;
   const map::MarkerMap map = OnePanPerMarker(scene, 1.5 * M_PI / 180.0, &truth_of_photo);
-  const auto errors = [&](const OptimisedMap& result) {
-    PositionErrors e;
-    for (const OptimisedMarker& m : result.markers) {
-      const int truth = truth_of_photo.at(map.FindNode(m.key)->observations.front().photo);
-      const double d =
-          (m.T_map_marker.translation() - scene.markers[truth].T_map_marker.translation()).norm();
-      e.rms += d * d / result.markers.size();
-      e.max = std::max(e.max, d);
-    }
-    e.rms = std::sqrt(e.rms);
-    return e;
-  };
   // Every view kept: held pans leave pixels that the outlier test would otherwise take away.
   JointOptions estimate;
   estimate.outlier_rounds = 0;
@@ -290,10 +283,10 @@ TEST(Optimise, JointEstimatesThePanTheServoMissed) {
   EXPECT_LT(estimated.summary.rms_final_px, 1.0);
   EXPECT_GT(as_commanded.summary.rms_final_px, 2.0 * estimated.summary.rms_final_px);
   EXPECT_EQ(estimated.summary.markers, static_cast<int>(map.Nodes().size()));
-  const PositionErrors e = errors(estimated);
+  const PositionErrors e = ResultErrors(scene, map, estimated, &truth_of_photo);
   // Measured: 0.65 against 3.5 px, 4.7 against 8.6 cm (one marker per photo constrains the
   // map much less than the scene's photos do).
-  EXPECT_LT(e.rms, 0.7 * errors(as_commanded).rms);
+  EXPECT_LT(e.rms, 0.7 * ResultErrors(scene, map, as_commanded, &truth_of_photo).rms);
 }
 
 // One view with a point 30 px off (a bad detection, in a photo that sees two markers): the
