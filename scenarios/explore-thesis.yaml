@@ -35,13 +35,14 @@ verify: {max_per_stop: 2}
 
 # Ours: seconds to wait after every motion before a photo or an echo (the robot coasts for
 # about a quarter of a second once its motors stop; all photos of one stop must share a pose);
-# a photo whose brightest pixel is below black_level saw no light and is taken again, at most
-# black_retakes times.
-photo: {settle_s: 0.3, black_retakes: 2, black_level: 10}
+# a photo that did not come or saw no light (brightest pixel below black_level) is taken
+# again, at most `retakes` times.
+photo: {settle_s: 0.3, retakes: 2, black_level: 10}
 
 # Ultrasonic check (state C_c; section 9): evade below 30 cm. Ours: below back_off_m, reverse
-# to it before an evasion's arcs; a lateral adjust steps only as far as the ultrasonic allows.
-ultrasonic: {threshold_m: 0.30, before_every_advance: true, back_off_m: 0.12}
+# to it before an evasion's arcs; a lateral adjust steps only as far as the ultrasonic allows;
+# a reading below the threshold is measured confirm_readings times more and the median taken.
+ultrasonic: {threshold_m: 0.30, before_every_advance: true, back_off_m: 0.12, confirm_readings: 2}
 
 # Advance (section 4.2.1): the longest step of Table 3.5 that stops short of the evasion
 # distance, at most 0.5 s; 0.3 s when no wall marker is in view.
@@ -61,5 +62,6 @@ turn:
 # predicted global position and, loosely, heading. Ours: the thesis does not say.
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8}
 
-# The end: the origin seen again after 4 evasions closes the loop around the arena; budgets.
-end: {loop_evasions: 4, max_photos: 150, max_seconds: 600}
+# The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
+# the robot has been at least loop_min_reach_m from the origin); budgets.
+end: {loop_evasions: 4, loop_min_reach_m: 1.0, max_photos: 150, max_seconds: 600}

@@ -59,7 +59,8 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
 
 // Faults the exploration copes with today.
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
-                         ::testing::Values("missed-echoes", "dropped-photos"), TestName);
+                         ::testing::Values("missed-echoes", "dropped-photos", "dead-camera"),
+                         TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
 // `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes

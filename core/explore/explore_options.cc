@@ -97,13 +97,14 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
   }
   if (auto f = config.Optional("photo")) {
-    f->ExpectOnlyKeys({"settle_s", "black_retakes", "black_level"});
+    f->ExpectOnlyKeys({"settle_s", "retakes", "black_level"});
     if (auto t = f->Optional("settle_s")) o.settle_s = t->Number(0, 5);
-    if (auto n = f->Optional("black_retakes")) o.black_retakes = n->Integer(0, 10);
+    if (auto n = f->Optional("retakes")) o.photo_retakes = n->Integer(0, 10);
     if (auto n = f->Optional("black_level")) o.black_level = n->Integer(0, 255);
   }
   if (auto f = config.Optional("ultrasonic")) {
-    f->ExpectOnlyKeys({"threshold_m", "before_every_advance", "back_off_m"});
+    f->ExpectOnlyKeys({"threshold_m", "before_every_advance", "back_off_m", "confirm_readings"});
+    if (auto n = f->Optional("confirm_readings")) o.ultrasonic_confirm_readings = n->Integer(0, 10);
     o.ultrasonic_threshold_m = f->PositiveNumberOr("threshold_m", o.ultrasonic_threshold_m);
     o.ultrasonic_back_off_m = f->NonNegativeNumberOr("back_off_m", o.ultrasonic_back_off_m);
     o.ultrasonic_before_every_advance =
@@ -128,8 +129,9 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto n = f->Optional("chain_photos")) o.chain_photos = n->Integer(1, 100);
   }
   if (auto f = config.Optional("end")) {
-    f->ExpectOnlyKeys({"loop_evasions", "max_photos", "max_seconds"});
+    f->ExpectOnlyKeys({"loop_evasions", "loop_min_reach_m", "max_photos", "max_seconds"});
     if (auto n = f->Optional("loop_evasions")) o.loop_evasions = n->Integer(1, 100);
+    o.loop_min_reach_m = f->NonNegativeNumberOr("loop_min_reach_m", o.loop_min_reach_m);
     if (auto n = f->Optional("max_photos")) o.max_photos = n->Integer(1, 100000);
     o.max_seconds = f->PositiveNumberOr("max_seconds", o.max_seconds);
   }

@@ -48,10 +48,11 @@ struct ExploreOptions {
   // (simulated K0073), so it waits this long before it photographs or measures. A photo taken
   // while it still turns breaks the assumption that all the photos of one stop share a pose.
   double settle_s = 0.3;
-  // Ours: a photo whose brightest pixel is below `black_level` saw no light (a camera glitch, a
-  // covered lens); it is taken again up to this many times before it counts as a photo that
-  // shows nothing.
-  int black_retakes = 2;
+  // Ours: a photo that did not come in time (a dropped frame) or whose brightest pixel is below
+  // `black_level` (no light: a camera glitch, a covered lens) is taken again up to this many
+  // times; then the camera's error stops the run, and a black photo counts as one that shows
+  // nothing.
+  int photo_retakes = 2;
   int black_level = 10;
 
   // Ultrasonic check (section 3.5.3, state C_c; section 9).
@@ -61,6 +62,9 @@ struct ExploreOptions {
   // turns (an arc's outer front corner sweeps about 7 cm ahead of the bumper), and it never
   // drives forward in a lateral adjust without the ultrasonic clearing the step.
   double ultrasonic_back_off_m = 0.12;
+  // Ours: a reading nearer than the threshold is measured this many times more and the median
+  // taken, so that one phantom echo does not make the robot evade or reverse.
+  int ultrasonic_confirm_readings = 2;
 
   // Advance (section 4.2.1): the longest tabulated step that stops short of the evasion
   // distance, at most `advance_max_s`; `advance_blind_s` when no wall marker is in view.
@@ -86,6 +90,9 @@ struct ExploreOptions {
   // End condition: the loop is closed when the origin is seen again after this many evasions;
   // or a budget is spent.
   int loop_evasions = 4;
+  // Ours: and only once the robot has been at least this far from the origin marker (four
+  // evasions in a row on the spot, one phantom obstacle after another, close no loop).
+  double loop_min_reach_m = 1.0;
   int max_photos = 300;
   double max_seconds = 900.0;
 

@@ -162,11 +162,11 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   // photos in order.
   if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
-  for (int retake = 0;
-       shot.ok() && IsBlack(shot->image, options_.black_level) && retake < options_.black_retakes;
-       ++retake) {
-    LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_
-                            << " saw no light; taking it again");
+  for (int retake = 0; retake < options_.photo_retakes; ++retake) {
+    const bool late = !shot.ok() && shot.status().code() == hal::StatusCode::kTimeout;
+    if (!late && !(shot.ok() && IsBlack(shot->image, options_.black_level))) break;
+    LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_ << " "
+                            << (late ? "did not come" : "saw no light") << "; taking it again");
     shot = robot_.camera().Capture();
   }
   if (!shot.ok()) return Fail(std::string(StateName(state)) + " (camera)", shot.status());
@@ -205,27 +205,57 @@ bool Explorer::PanTo(double angle_rad, const char* why) {
 }
 
 bool Explorer::Verify(const PhotoRecord& photo, const std::vector<size_t>& detections) {
-  if (!photo.localised() || detections.empty() || options_.verify_max_per_stop == 0) return true;
-  const int count = std::min<int>(options_.verify_max_per_stop, detections.size());
-  for (int k = 0; k < count; ++k) {
-    const Eigen::Vector3d& t = photo.detections[detections[k]].T_camera_marker.translation();
+  if (!photo.localised() || options_.verify_max_per_stop == 0) return true;
+  // The new markers, then those a verifying photo sees for the first time in turn (the panned
+  // camera shows what the straight one did not), until the stop's budget is spent.
+  struct Target {
+    Eigen::Vector3d t_camera_marker;
+    double pan_rad;
+    int id;
+    int photo;
+  };
+  std::deque<Target> targets;
+  const auto add = [&](const PhotoRecord& seen, const std::vector<size_t>& fresh) {
+    for (size_t i : fresh) {
+      targets.push_back({seen.detections[i].T_camera_marker.translation(), seen.pan_rad,
+                         seen.detections[i].id, seen.number});
+    }
+  };
+  add(photo, detections);
+  for (int taken = 0; !targets.empty() && taken < options_.verify_max_per_stop; ++taken) {
+    const Target target = targets.front();
+    targets.pop_front();
+    const Eigen::Vector3d& t = target.t_camera_marker;
     // Pan so the marker sits on the optical axis (camera x is to the right).
-    if (!PanTo(photo.pan_rad + std::atan2(-t.x(), t.z()), "camera pan to verify")) return false;
+    if (!PanTo(target.pan_rad + std::atan2(-t.x(), t.z()), "camera pan to verify")) return false;
     PhotoRecord check;
     if (!Capture(photo.state, robot_.pan().Angle(), check)) return false;
     LOG_INFO("explore: " << StateName(photo.state) << ": photo " << check.number << " verifies "
-                         << "marker " << photo.detections[detections[k]].id << " of photo "
-                         << photo.number);
+                         << "marker " << target.id << " of photo " << target.photo);
     Localise(check);
-    Emit(check);
+    const std::vector<size_t> fresh = Emit(check);
+    if (check.localised()) add(check, fresh);
   }
   return PanTo(photo.pan_rad, "camera pan back");
 }
 
 bool Explorer::MeasureRange(const char* why, std::optional<double>* distance_m) {
-  hal::Result<hal::RangeReading> reading = robot_.range().Measure();
-  if (!reading.ok()) return Fail(why, reading.status());
-  *distance_m = reading->distance_m;
+  // A near echo is measured again: one phantom echo must not start an evasion or a back-off.
+  // The median of the readings counts "no echo" as far.
+  std::vector<double> readings;
+  do {
+    hal::Result<hal::RangeReading> reading = robot_.range().Measure();
+    if (!reading.ok()) return Fail(why, reading.status());
+    readings.push_back(reading->distance_m.value_or(std::numeric_limits<double>::infinity()));
+  } while (readings.front() < options_.ultrasonic_threshold_m &&
+           static_cast<int>(readings.size()) < 1 + options_.ultrasonic_confirm_readings);
+  std::nth_element(readings.begin(), readings.begin() + readings.size() / 2, readings.end());
+  const double median = readings[readings.size() / 2];
+  if (readings.size() > 1) {
+    LOG_INFO("explore: " << why << ": near echo measured " << readings.size() << " times, median "
+                         << median << " m");
+  }
+  *distance_m = std::isfinite(median) ? std::optional<double>(median) : std::nullopt;
   return true;
 }
 
@@ -417,7 +447,10 @@ void Explorer::Localise(PhotoRecord& photo) {
   recent_.push_back(photo);
   if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
   moved_since_localised_ = false;
-  if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions) {
+  farthest_from_origin_m_ =
+      std::max(farthest_from_origin_m_, std::hypot(photo.base.x, photo.base.y));
+  if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions &&
+      farthest_from_origin_m_ >= options_.loop_min_reach_m) {
     loop_closed_ = true;
   }
   LOG_INFO("explore: C_g: photo " << photo.number << " at (" << photo.base.x << ", " << photo.base.y

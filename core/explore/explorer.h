@@ -123,7 +123,8 @@ class Explorer {
   int next_photo_number_ = 1;
   int photos_ = 0;
   int evasions_ = 0;
-  int motions_ = 0;  // drive motions so far (PhotoRecord::stop)
+  int motions_ = 0;                      // drive motions so far (PhotoRecord::stop)
+  double farthest_from_origin_m_ = 0.0;  // of the localised robot, on the floor
   bool loop_closed_ = false;
   bool moved_since_localised_ = true;
   std::string error_;

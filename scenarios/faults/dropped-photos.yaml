@@ -1,5 +1,7 @@
-# One capture in twenty brings no frame (the camera times out; thesis-test1 otherwise). The
-# exploration cannot go on blind: it must stop the motors, keep the map it has and say why.
+# One capture in ten brings no frame (the camera times out; thesis-test1 otherwise). The
+# exploration takes the photo again (explore-thesis.yaml, photo.retakes) and must complete with
+# its map within the bars; were the camera to stay silent, it would stop the motors, keep the
+# map it has and say why (scenarios/faults/dead-camera.yaml).
 name: faults-dropped-photos
 description: thesis-test1 with photos that never come
 sim:
@@ -9,10 +11,13 @@ sim:
   battery: nominal
   seed: 1
 faults:
-  camera: {dropped_photo_probability: 0.05}
+  camera: {dropped_photo_probability: 0.1}
 mission:
   type: explore
   config: ../explore-thesis.yaml
 expect:
-  stops_because: "camera"
+  completed: true
   no_collision: true
+  max_marker_rms_m: 0.02
+  max_marker_error_m: 0.05
+  max_extent_error: 0.02
