@@ -63,5 +63,5 @@ turn:
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8}
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
-# the robot has been at least loop_min_reach_m from the origin); budgets.
-end: {loop_evasions: 4, loop_min_reach_m: 1.0, max_photos: 150, max_seconds: 600}
+# the path since the origin was chosen encloses at least loop_min_area_m2); budgets.
+end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600}

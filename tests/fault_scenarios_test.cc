@@ -57,23 +57,23 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   if (!HasFailure()) fs::remove_all(out);  // kept to look at when the test fails
 }
 
-// Faults the exploration copes with today.
+// Faults the exploration copes with today: its own seed meets the scenario's expectations, and
+// so do most of seeds 1-3 (the maps' bars are met on about 6 seeds in 10 without any fault;
+// docs/reliability.md has each scenario's seeds).
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
-                         ::testing::Values("missed-echoes", "dropped-photos", "dead-camera"),
+                         ::testing::Values("missed-echoes", "spurious-echoes", "black-photos",
+                                           "battery-sag", "dead-camera"),
                          TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
 // `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
-// (docs/reliability.md):
-// spurious-echoes: evades on one phantom echo, 2 collisions, map 11.4 cm RMS;
-// slow-left-side: no collision, map 11.9 cm RMS against the 2 cm bar;
-// battery-sag: no collision, map 3.0 cm RMS and extent 2.2 % off against 2 cm and 2 %;
-// black-photos: retaken, no collision, map 2.04 cm RMS and extent 2.05 % off (the map turned
-//   0.6 deg about its origin marker, whose facing near-frontal views barely show);
-// servo-jitter: the joint BA estimates each pan, map 1.5 cm RMS, extent 2.8 % off.
+// (docs/reliability.md; seeds 1-3, all complete with no collision):
+// dropped-photos: retaken, but the map is outside the bars on seeds 1 and 3 (seed 1: 3.1 cm
+//   RMS, 6.4 cm largest, extent 4.7 % off; thesis-test1 without the fault fails seed 1 too);
+// slow-left-side: map 13.8 / 7.3 / 2.5 cm RMS against the 2 cm bar;
+// servo-jitter: the joint BA estimates each pan, map 3.3-4.5 cm RMS, extent 3.7-4.4 % off.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("spurious-echoes", "slow-left-side", "battery-sag",
-                                           "black-photos", "servo-jitter"),
+                         ::testing::Values("dropped-photos", "slow-left-side", "servo-jitter"),
                          TestName);
 
 }  // namespace

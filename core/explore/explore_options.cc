@@ -93,8 +93,9 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
       o.evasion_look_pan_rad = look->Number(-90, 90) * kDeg;
   }
   if (auto f = config.Optional("verify")) {
-    f->ExpectOnlyKeys({"max_per_stop"});
+    f->ExpectOnlyKeys({"max_per_stop", "new_in_verifying"});
     if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
+    o.verify_new_in_verifying = f->BoolOr("new_in_verifying", o.verify_new_in_verifying);
   }
   if (auto f = config.Optional("photo")) {
     f->ExpectOnlyKeys({"settle_s", "retakes", "black_level"});
@@ -129,9 +130,9 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto n = f->Optional("chain_photos")) o.chain_photos = n->Integer(1, 100);
   }
   if (auto f = config.Optional("end")) {
-    f->ExpectOnlyKeys({"loop_evasions", "loop_min_reach_m", "max_photos", "max_seconds"});
+    f->ExpectOnlyKeys({"loop_evasions", "loop_min_area_m2", "max_photos", "max_seconds"});
     if (auto n = f->Optional("loop_evasions")) o.loop_evasions = n->Integer(1, 100);
-    o.loop_min_reach_m = f->NonNegativeNumberOr("loop_min_reach_m", o.loop_min_reach_m);
+    o.loop_min_area_m2 = f->NonNegativeNumberOr("loop_min_area_m2", o.loop_min_area_m2);
     if (auto n = f->Optional("max_photos")) o.max_photos = n->Integer(1, 100000);
     o.max_seconds = f->PositiveNumberOr("max_seconds", o.max_seconds);
   }

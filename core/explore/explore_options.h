@@ -43,6 +43,9 @@ struct ExploreOptions {
   // Camera pan to verify (section 3.7.6): markers the map sees for the first time are
   // photographed again, the camera panned toward them, at most this many per stop.
   int verify_max_per_stop = 2;
+  // Ours: markers a verifying photo sees for the first time are verified in turn (within the
+  // stop's budget), so a marker at the edge of a verifying photo is not left seen once.
+  bool verify_new_in_verifying = true;
 
   // Ours, not the thesis's: after a motion the robot coasts for about a quarter of a second
   // (simulated K0073), so it waits this long before it photographs or measures. A photo taken
@@ -90,9 +93,10 @@ struct ExploreOptions {
   // End condition: the loop is closed when the origin is seen again after this many evasions;
   // or a budget is spent.
   int loop_evasions = 4;
-  // Ours: and only once the robot has been at least this far from the origin marker (four
-  // evasions in a row on the spot, one phantom obstacle after another, close no loop).
-  double loop_min_reach_m = 1.0;
+  // Ours: and only once the localised path since the origin was chosen encloses at least this
+  // area (the polygon of the robot's positions, closed back to the first): evasions on the spot
+  // or to and fro, one phantom obstacle after another, close no loop round the arena.
+  double loop_min_area_m2 = 0.5;
   int max_photos = 300;
   double max_seconds = 900.0;
 

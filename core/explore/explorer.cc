@@ -234,7 +234,7 @@ bool Explorer::Verify(const PhotoRecord& photo, const std::vector<size_t>& detec
                          << "marker " << target.id << " of photo " << target.photo);
     Localise(check);
     const std::vector<size_t> fresh = Emit(check);
-    if (check.localised()) add(check, fresh);
+    if (check.localised() && options_.verify_new_in_verifying) add(check, fresh);
   }
   return PanTo(photo.pan_rad, "camera pan back");
 }
@@ -447,10 +447,9 @@ void Explorer::Localise(PhotoRecord& photo) {
   recent_.push_back(photo);
   if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
   moved_since_localised_ = false;
-  farthest_from_origin_m_ =
-      std::max(farthest_from_origin_m_, std::hypot(photo.base.x, photo.base.y));
+  loop_area_.Add(photo.base.x, photo.base.y);
   if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions &&
-      farthest_from_origin_m_ >= options_.loop_min_reach_m) {
+      loop_area_.Enclosed() >= options_.loop_min_area_m2) {
     loop_closed_ = true;
   }
   LOG_INFO("explore: C_g: photo " << photo.number << " at (" << photo.base.x << ", " << photo.base.y

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/explore/explore_options.h"
+#include "core/explore/loop_area.h"
 #include "core/explore/states.h"
 #include "core/geometry/pose2.h"
 #include "core/markers/detection.h"
@@ -123,8 +124,8 @@ class Explorer {
   int next_photo_number_ = 1;
   int photos_ = 0;
   int evasions_ = 0;
-  int motions_ = 0;                      // drive motions so far (PhotoRecord::stop)
-  double farthest_from_origin_m_ = 0.0;  // of the localised robot, on the floor
+  int motions_ = 0;     // drive motions so far (PhotoRecord::stop)
+  LoopArea loop_area_;  // enclosed by the localised path
   bool loop_closed_ = false;
   bool moved_since_localised_ = true;
   std::string error_;

@@ -1,7 +1,7 @@
 # The battery loses 30 % of its charge per minute beyond what the motors draw (a failing
 # cell; thesis-test1 otherwise): the timed primitives go shorter as the run goes on.
-# Today this fails (a disabled test, docs/reliability.md): it completes with no collision, but
-# the joint map is 2.5 cm RMS, 5.6 cm largest error, extent 6.1 % off.
+# It completes with no collision; the map meets the bars on seeds 1 and 3, not on seed 2 (2.3 cm
+# RMS, extent 3.1 % off; docs/reliability.md).
 name: faults-battery-sag
 description: thesis-test1 with a sagging battery
 sim:

@@ -1,7 +1,9 @@
 # One capture in ten brings no frame (the camera times out; thesis-test1 otherwise). The
 # exploration takes the photo again (explore-thesis.yaml, photo.retakes) and must complete with
 # its map within the bars; were the camera to stay silent, it would stop the motors, keep the
-# map it has and say why (scenarios/faults/dead-camera.yaml).
+# map it has and say why (scenarios/faults/dead-camera.yaml). Today the photos are retaken and
+# every seed completes with no collision, but the map misses the bars on seeds 1 and 3 (a
+# disabled test, docs/reliability.md), as thesis-test1 does on seed 1 without the fault.
 name: faults-dropped-photos
 description: thesis-test1 with photos that never come
 sim:

@@ -1,7 +1,8 @@
 # One ultrasonic reading in ten is an echo from nothing, 5 to 25 cm ahead (cross-talk, a
 # cable in the beam; thesis-test1 otherwise): the robot evades walls that are not there.
-# Today this fails (a disabled test, docs/reliability.md): the exploration evades on the first
-# phantom, ends against a wall, collides 3 times and spends its photo budget.
+# A near echo is measured twice more and the median taken (explore-thesis.yaml,
+# ultrasonic.confirm_readings), and the loop closes only when the path encloses an area
+# (end.loop_min_area_m2): phantom evasions near the origin once closed a false loop (seed 3).
 name: faults-spurious-echoes
 description: thesis-test1 with made-up near echoes
 sim:

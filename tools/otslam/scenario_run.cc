@@ -248,6 +248,9 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
         return first_seen;
       },
       scenario.explore);
+  // Saved before the first photo: a run whose camera never answers still leaves a loadable
+  // (empty) map, as a run killed at any moment does.
+  if (!resumed) map::SaveMap(map_file, the_map);
   if (resumed && the_map.HasOrigin()) {
     explorer.SetOrigin(the_map.Origin().T_map_marker);
     if (!the_map.Photos().empty()) explorer.SetFirstPhotoNumber(the_map.Photos().back().number + 1);
@@ -291,7 +294,9 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
     report.markers_true = static_cast<int>(truth->markers.size());
     report.collisions = truth->collisions;
     T_world_map = WorldFromMap(*truth, the_map, photos);
-    if (!T_world_map) LOG_WARNING("run: the origin marker has no true counterpart; no evaluation");
+    if (!T_world_map && the_map.HasOrigin()) {
+      LOG_WARNING("run: the origin marker has no true counterpart; no evaluation");
+    }
   }
   if (T_world_map) {
     const auto evaluate = [&](const std::vector<map::MapMarker>& markers,
