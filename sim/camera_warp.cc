@@ -1,6 +1,7 @@
 #include "sim/camera_warp.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -22,12 +23,18 @@ bool SameCamera(const camera::CameraModel& a, const camera::CameraModel& b) {
          a.cx == b.cx && a.cy == b.cy && a.distortion == b.distortion;
 }
 
-CameraWarp MakeCameraWarp(const camera::CameraModel& camera) {
+CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) {
+  assert(supersampling >= 1);
+  const int ss = supersampling;
   CameraWarp warp;
   warp.camera = camera;
+  warp.supersampling = ss;
   warp.pinhole = camera;
   warp.pinhole.distortion = {};
-  if (!HasDistortion(camera)) return warp;
+  if (!HasDistortion(camera)) {
+    warp.pinhole = warp.pinhole.ScaledTo(camera.width * ss, camera.height * ss);
+    return warp;
+  }
 
   // Undistorted rays of every output pixel, and their extent. A polynomial lens model can fold
   // over near the corners (the thesis's k3 = -1.03 does beyond a distorted radius of 0.68, the
@@ -72,13 +79,21 @@ CameraWarp MakeCameraWarp(const camera::CameraModel& camera) {
   warp.pinhole.width = static_cast<int>(std::ceil(warp.pinhole.cx + x_max * camera.fx + kMarginPx));
   warp.pinhole.height =
       static_cast<int>(std::ceil(warp.pinhole.cy + y_max * camera.fy + kMarginPx));
+  warp.pinhole = warp.pinhole.ScaledTo(warp.pinhole.width * ss, warp.pinhole.height * ss);
 
-  cv::Mat map(camera.height, camera.width, CV_32FC2);
-  for (int v = 0; v < camera.height; ++v) {
-    for (int u = 0; u < camera.width; ++u) {
+  // The rays of the supersampled pixels, interpolated between the exact rays of the output's
+  // pixels (the field is smooth; inverting the lens at every sub-pixel would cost ss^2 times as
+  // much). cv::resize aligns pixel centres as CameraModel::ScaledTo does.
+  if (ss > 1) {
+    cv::resize(rays, rays, cv::Size(camera.width * ss, camera.height * ss), 0, 0, cv::INTER_LINEAR);
+  }
+  const camera::CameraModel& ph = warp.pinhole;
+  cv::Mat map(rays.rows, rays.cols, CV_32FC2);
+  for (int v = 0; v < rays.rows; ++v) {
+    for (int u = 0; u < rays.cols; ++u) {
       const cv::Vec2f xy = rays.at<cv::Vec2f>(v, u);
-      map.at<cv::Vec2f>(v, u) = {static_cast<float>(camera.fx * xy[0] + warp.pinhole.cx),
-                                 static_cast<float>(camera.fy * xy[1] + warp.pinhole.cy)};
+      map.at<cv::Vec2f>(v, u) = {static_cast<float>(ph.fx * xy[0] + ph.cx),
+                                 static_cast<float>(ph.fy * xy[1] + ph.cy)};
     }
   }
   cv::convertMaps(map, cv::Mat(), warp.map1, warp.map2, CV_16SC2);

@@ -3,6 +3,11 @@
 // wide enough to hold every ray the real lens sees) and each output pixel then reads the pinhole
 // image where its undistorted ray lands. Built once per camera model: the maps cost tens of
 // milliseconds, the resampling well under one.
+//
+// With supersampling, the resampling happens at the supersampled size and the caller averages
+// the result down: resampling the averaged image instead (bilinear reads of edges a pixel wide)
+// moved each edge toward the nearest pixel centre by up to a tenth of a pixel, enough to make a
+// 10 cm marker seen frontally from 1 m look 2 degrees turned.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -12,16 +17,20 @@
 namespace otslam::sim {
 
 struct CameraWarp {
-  camera::CameraModel camera;   // the distorted camera the output is for
-  camera::CameraModel pinhole;  // no distortion, covering every output pixel's ray
-  cv::Mat map1, map2;           // cv::remap maps (fixed point), empty when there is no distortion
+  camera::CameraModel camera;  // the distorted camera the output is for
+  int supersampling = 1;       // the output is `camera` at this multiple of its size
+  // No distortion, covering every output pixel's ray, at `supersampling` times the density.
+  camera::CameraModel pinhole;
+  cv::Mat map1, map2;  // cv::remap maps (fixed point), empty when there is no distortion
 
-  // The distorted image from the pinhole image (same type); `border` fills rays the pinhole
-  // image misses (none, by construction, unless the lens folds over).
+  // The distorted image at `supersampling` times the camera's size from the pinhole image (same
+  // type); `border` fills rays the pinhole image misses (none, by construction, unless the lens
+  // folds over).
   cv::Mat Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const;
 };
 
-CameraWarp MakeCameraWarp(const camera::CameraModel& camera);
+// Precondition: supersampling >= 1.
+CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling = 1);
 
 // Field by field, for caching warps per camera model.
 bool SameCamera(const camera::CameraModel& a, const camera::CameraModel& b);

@@ -41,21 +41,21 @@ namespace {
 
 // The distortion maps of a camera model, made once per process: inverting the lens at every
 // pixel takes 40 ms (over a second in a debug build), and every renderer wants the same maps.
-std::shared_ptr<const CameraWarp> SharedCameraWarp(const camera::CameraModel& camera) {
+std::shared_ptr<const CameraWarp> SharedCameraWarp(const camera::CameraModel& camera,
+                                                   int supersampling) {
   static std::mutex mutex;
   static std::vector<std::shared_ptr<const CameraWarp>> warps;
   const std::lock_guard<std::mutex> lock(mutex);
   for (const auto& warp : warps) {
-    if (SameCamera(warp->camera, camera)) return warp;
+    if (SameCamera(warp->camera, camera) && warp->supersampling == supersampling) return warp;
   }
-  warps.push_back(std::make_shared<const CameraWarp>(MakeCameraWarp(camera)));
+  warps.push_back(std::make_shared<const CameraWarp>(MakeCameraWarp(camera, supersampling)));
   return warps.back();
 }
 
 // What a camera model needs, computed on its first photo.
 struct CameraSetup {
   std::shared_ptr<const CameraWarp> warp;
-  camera::CameraModel drawn;  // the pinhole at the supersampled size, as OpenGL draws it
   SensorEffects effects;
 };
 
@@ -72,11 +72,8 @@ struct Renderer::Impl {
     for (const auto& setup : setups) {
       if (SameCamera(setup.warp->camera, camera)) return setup;
     }
-    std::shared_ptr<const CameraWarp> warp = SharedCameraWarp(camera);
-    const int ss = options.supersampling;
-    const camera::CameraModel drawn =
-        warp->pinhole.ScaledTo(warp->pinhole.width * ss, warp->pinhole.height * ss);
-    setups.push_back({std::move(warp), drawn, SensorEffects(options, camera.width, camera.height)});
+    setups.push_back({SharedCameraWarp(camera, options.supersampling),
+                      SensorEffects(options, camera.width, camera.height)});
     return setups.back();
   }
 };
@@ -95,19 +92,18 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
                                std::span<const RenderBody> bodies) {
   assert(camera.IsValid(nullptr));
   const CameraSetup& setup = impl_->SetupFor(camera);
-  const cv::Mat rgba = impl_->scene.Render(T_world_camera, setup.drawn, bodies);
+  const cv::Mat rgba = impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies);
   cv::Mat image;
   if (impl_->options.colour) {
     cv::cvtColor(rgba, image, cv::COLOR_RGBA2BGR);
   } else {
     cv::extractChannel(rgba, image, 0);  // grey scenes have R = G = B
   }
-  if (impl_->options.supersampling > 1) {
-    cv::resize(image, image, cv::Size(setup.warp->pinhole.width, setup.warp->pinhole.height), 0, 0,
-               cv::INTER_AREA);
-  }
   const double background = 255.0 * impl_->world.lighting.background;
   image = setup.warp->Apply(image, cv::Scalar::all(background));
+  if (impl_->options.supersampling > 1) {
+    cv::resize(image, image, cv::Size(camera.width, camera.height), 0, 0, cv::INTER_AREA);
+  }
   setup.effects.Apply(image, rng);
   return image;
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/markers/detector.h"
+#include "core/markers/marker_model.h"
 #include "sim/camera_mount.h"
 #include "sim/camera_warp.h"
 #include "sim/world_loader.h"
@@ -144,6 +146,49 @@ TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
     EXPECT_GT(fit.samples, 100) << view.marker;
     EXPECT_LT(std::abs(fit.mean_px), 0.1) << view.marker;
     EXPECT_LT(fit.max_abs_px, 0.3) << view.marker;
+  }
+}
+
+// The facing of a marker seen from 1 m rests on a tenth of a pixel: turning a 10 cm marker by 1
+// degree about its vertical axis changes the height of its left and right edges by 0.03 px. A
+// frontal marker off to one side of the image, where the camera sees it as a slight keystone,
+// read 2.7 to 3.2 degrees turned (opposite ways on the two sides) when the renderer resampled the
+// lens distortion after averaging its supersamples and the detector placed each edge at the
+// mid-grey crossing of interpolated samples: both lean edges toward pixel centres.
+TEST_F(RendererTest, DetectedFacingOfAFrontalMarkerOffCentreIsTrue) {
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const PlacedMarker& p6 = Marker("P6");
+  const Eigen::Vector3d outward = -p6.T_world_marker.linear().col(2);
+  std::mt19937_64 rng(1);
+  for (const double turn_deg : {-15.0, 0.0, 15.0}) {
+    Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d forward =
+        Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * -outward;
+    T_world_camera.linear().col(2) = forward;
+    T_world_camera.linear().col(1) = -Eigen::Vector3d::UnitZ();  // image down is world down
+    T_world_camera.linear().col(0) = -Eigen::Vector3d::UnitZ().cross(forward);
+    T_world_camera.translation() = p6.T_world_marker.translation() + 1.0 * outward;
+    const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+    const auto detections =
+        markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions());
+    const Eigen::Isometry3d truth = T_world_camera.inverse() * p6.T_world_marker;
+    const Eigen::Vector2d centre = camera.Project(truth.translation());
+    const auto seen = std::find_if(detections.begin(), detections.end(), [&](const auto& d) {
+      return (d.centroid - centre).norm() < 10.0;
+    });
+    ASSERT_NE(seen, detections.end()) << "turned " << turn_deg;
+    const markers::MarkerDetection& d = *seen;
+    const auto points = markers::MarkerFramePoints(d.id, p6.side_m);
+    for (int i = 0; i < markers::kPointsPerMarker; ++i) {
+      EXPECT_LT((d.points[i] - camera.Project(truth * points[i])).norm(), 0.05)
+          << "point " << i << ", turned " << turn_deg;
+    }
+    // The marker's normal in the camera's horizontal plane, estimated against true.
+    auto facing = [](const Eigen::Isometry3d& T) {
+      return std::atan2(T.linear()(0, 2), T.linear()(2, 2));
+    };
+    EXPECT_LT(std::abs(facing(d.T_camera_marker) - facing(truth)) * 180 / std::numbers::pi, 0.3)
+        << "turned " << turn_deg;
   }
 }
 

@@ -45,6 +45,9 @@ struct EdgeFitOptions {
   double refine_search_px = 1.5;  // half-length of the second profiles across the fitted line
   double min_gradient = 8;  // grey levels per pixel at the steepest rise for a profile to count
   double max_rms_px = 0.5;  // RMS of the edge points about the line above which it is not straight
+  // Half-width of the window over which the second profiles locate the edge by area (0: by the
+  // mid-grey crossing alone). It must hold the blurred step and nothing else.
+  double area_half_px = 1.5;
 };
 
 // Fits the edge that runs near the segment from `a` to `b` (full-resolution pixels), with the

@@ -85,6 +85,20 @@ std::vector<View> LinkedViews(const std::vector<View>& views, int n_nodes,
   return out;
 }
 
+// No view left that places anything relative to the origin (every view of the origin ambiguous,
+// or left out as unexplained): nothing can be placed, and the solver has no gauge to hold.
+OptimisedMap Unanchored(const map::MarkerMap& map, int dropped_ambiguous, int dropped_outliers) {
+  OptimisedMap empty = StartResult(map, "joint", {});
+  empty.summary.dropped_ambiguous = dropped_ambiguous;
+  empty.summary.dropped_outliers = dropped_outliers;
+  for (const map::MarkerNode& node : map.Nodes()) empty.unplaced_keys.push_back(node.key);
+  if (dropped_outliers > 0) {
+    empty.summary.termination =
+        "nothing placed: the origin's views were left out, the solution could not explain them";
+  }
+  return empty;
+}
+
 }  // namespace
 
 OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel& camera,
@@ -99,14 +113,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   const std::vector<int> stop_of_photo = StopOfPhoto(map, &n_stops);
   std::vector<bool> linked;
   std::vector<View> views = LinkedViews(all_views, n_nodes, stop_of_photo, n_stops, &linked);
-  if (views.empty()) {
-    OptimisedMap empty = StartResult(map, "joint", views);
-    empty.summary.dropped_ambiguous = dropped;
-    for (int n = 0; n < n_nodes; ++n) {
-      if (!linked[n]) empty.unplaced_keys.push_back(map.Nodes()[n].key);
-    }
-    return empty;
-  }
+  if (views.empty()) return Unanchored(map, dropped, 0);
 
   const map::MapOptions& mo = map.options();
   const std::vector<MarkerPoints> points = NodePoints(map);
@@ -193,6 +200,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     if (kept.size() == views.size()) break;
     outliers += static_cast<int>(views.size() - kept.size());
     views = LinkedViews(kept, n_nodes, stop_of_photo, n_stops, &linked);
+    if (views.empty()) return Unanchored(map, dropped, outliers);
   }
 
   OptimisedMap result = StartResult(map, "joint", views);

@@ -315,6 +315,26 @@ TEST(Optimise, JointLeavesOutAViewItCannotExplain) {
   EXPECT_GT(ResultErrors(scene, map, kept).rms, ResultErrors(scene, map, result).rms);
 }
 
+// Every view of the origin spoilt: once they are left out nothing is tied to the origin, and the
+// result places nothing and says why (it once handed Ceres a gauge for a block it never had).
+TEST(Optimise, JointPlacesNothingWhenTheOriginsViewsAreLeftOut) {
+  map::SyntheticScene scene = map::MakeScene(SceneOptions{});
+  const map::MarkerMap clean = map::BuildMap(scene);
+  ASSERT_GE(clean.Origin().times_seen(), 2);
+  for (const map::Observation& o : clean.Origin().observations) {
+    scene.photos[o.photo - 1].detections[o.detection].points[0].x() += 40.0;
+  }
+  const map::MarkerMap map = map::BuildMap(scene);
+  JointOptions options;
+  options.max_ambiguity = 1.0;
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera, options);
+  EXPECT_TRUE(result.markers.empty());
+  EXPECT_EQ(result.unplaced_keys.size(), map.Nodes().size());
+  EXPECT_GE(result.summary.dropped_outliers, clean.Origin().times_seen());
+  EXPECT_NE(result.summary.termination.find("origin"), std::string::npos)
+      << result.summary.termination;
+}
+
 TEST(Optimise, EmptyMapsGiveEmptyResults) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const map::MarkerMap empty{map::MapOptions{}};
