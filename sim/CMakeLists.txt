@@ -26,7 +26,7 @@ otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc LINK
 # Robot model, physics, sensors and the sim backend.
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc
                square_room.cc motion_experiment.cc sim_config.cc
-               nelder_mead.cc motion_fit.cc fixed_camera.cc overhead_rig.cc)
+               nelder_mead.cc motion_fit.cc fixed_camera.cc overhead_rig.cc random_streams.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
             sim_config_test.cc motion_experiment_test.cc sim_camera_test.cc LINK otslam_sim)
 # The overhead camera's tables against the true poses of the same runs: the rig of
@@ -41,4 +41,4 @@ target_sources(otslam_sim PRIVATE nav_layout.cc)
 
 # Faults injected behind the HAL (a scenario's faults: section).
 target_sources(otslam_sim PRIVATE faults.cc)
-otslam_test(sim_faults_test SOURCES faults_test.cc LINK otslam_sim)
+otslam_test(sim_faults_test SOURCES faults_test.cc random_streams_test.cc LINK otslam_sim)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/random_streams.h"
+
 namespace otslam::sim {
 
 bool FaultOptions::IsValid(std::string* error) const {
@@ -84,14 +86,16 @@ FaultOptions LoadFaultOptions(const io::YamlField& section) {
 }
 
 FaultInjector::FaultInjector(const FaultOptions& options, std::uint64_t seed)
-    // Another stream than the robot's own generator, which takes `seed` as it is.
-    : options_(options), rng_(seed * 0x9E3779B97F4A7C15ull + 0xFA17) {}
+    : options_(options),
+      echo_rng_(RandomStream(seed, kEchoFaultStream)),
+      photo_rng_(RandomStream(seed, kPhotoFaultStream)),
+      servo_rng_(RandomStream(seed, kServoFaultStream)) {}
 
 std::optional<double> FaultInjector::Echo(std::optional<double> echo_m) {
   const UltrasonicFaults& us = options_.ultrasonic;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double which = uniform(rng_);
-  const double where = uniform(rng_);
+  const double which = uniform(echo_rng_);
+  const double where = uniform(echo_rng_);
   if (which < us.missed_echo_probability) return std::nullopt;
   if (which < us.missed_echo_probability + us.spurious_echo_probability) {
     const double spurious = us.spurious_min_m + where * (us.spurious_max_m - us.spurious_min_m);
@@ -103,7 +107,7 @@ std::optional<double> FaultInjector::Echo(std::optional<double> echo_m) {
 
 FaultInjector::PhotoFault FaultInjector::NextPhoto() {
   const CameraFaults& camera = options_.camera;
-  const double which = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+  const double which = std::uniform_real_distribution<double>(0.0, 1.0)(photo_rng_);
   if (which < camera.dropped_photo_probability) return PhotoFault::kDropped;
   if (which < camera.dropped_photo_probability + camera.black_photo_probability) {
     return PhotoFault::kBlack;
@@ -112,7 +116,8 @@ FaultInjector::PhotoFault FaultInjector::NextPhoto() {
 }
 
 double FaultInjector::ServoEnd(double target_rad) {
-  return target_rad + options_.servo.jitter_sd_rad * std::normal_distribution<double>(0, 1)(rng_);
+  return target_rad +
+         options_.servo.jitter_sd_rad * std::normal_distribution<double>(0, 1)(servo_rng_);
 }
 
 }  // namespace otslam::sim

@@ -2,8 +2,9 @@
 // them exactly as it would on the Pi: echoes lost or made up, photos that never come or come
 // back black, one side of the drive running slower (or stalled), a battery that sags during the
 // run, a pan servo that does not settle where it was sent. A scenario names them in its
-// `faults:` section (scenarios/README.md). They draw from their own generator, seeded from the
-// run's seed, so that a run with a fault takes the same noise as the run without it.
+// `faults:` section (scenarios/README.md). Each kind of fault draws from its own generator
+// (sim/random_streams.h), seeded from the run's seed, so that a run with a fault takes the same
+// noise and motions as the run without it.
 #pragma once
 
 #include <cstdint>
@@ -72,7 +73,9 @@ class FaultInjector {
 
  private:
   FaultOptions options_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 echo_rng_;
+  std::mt19937_64 photo_rng_;
+  std::mt19937_64 servo_rng_;
 };
 
 }  // namespace otslam::sim

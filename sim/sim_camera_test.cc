@@ -75,5 +75,40 @@ TEST(SimCamera, SameSeedSamePhotoOtherSeedOtherNoise) {
   EXPECT_NE(Hash(pa->image), Hash(pc->image));
 }
 
+// Photos and range readings draw from their own streams (sim/random_streams.h): a run with
+// more of them moves exactly as the same run without. The overhead rig's photos (RenderView)
+// cost no robot time, so the trajectory is bit-identical; a robot-camera photo and a range
+// reading cost robot time at rest, so the run that waits as long instead is.
+TEST(SimCamera, ExtraPhotosLeaveTheMotionsAlone) {
+  auto drive = [](SimRobot& robot, const std::function<void()>& between) {
+    for (hal::Motion m : {hal::Motion::kForward, hal::Motion::kTurnLeft, hal::Motion::kArcRight}) {
+      between();
+      EXPECT_TRUE(robot.drive().Run(m, hal::Seconds(0.3)).ok());
+      EXPECT_TRUE(robot.clock().WaitFor(hal::Seconds(0.3)).ok());
+    }
+    return robot.ground_truth().pose;
+  };
+  auto same = [](const geometry::Pose2& a, const geometry::Pose2& b) {
+    return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+  };
+  SimRobot plain = ArenaRobot(5), overhead = ArenaRobot(5), looking = ArenaRobot(5),
+           waiting = ArenaRobot(5), other_seed = ArenaRobot(6);
+  const Eigen::Isometry3d above = overhead.CameraPose();
+  const geometry::Pose2 with_views = drive(overhead, [&] {
+    for (int i = 0; i < 5; ++i) (void)overhead.RenderView(above, overhead.camera_model(), true);
+  });
+  EXPECT_TRUE(same(drive(plain, [] {}), with_views));
+  const geometry::Pose2 with_photos = drive(looking, [&] {
+    EXPECT_TRUE(looking.camera().Capture().ok());
+    EXPECT_TRUE(looking.range().Measure().ok());
+  });
+  const RobotModel& model = waiting.model();
+  const hal::Duration both =
+      hal::Seconds(model.camera.photo_time_s) + hal::Seconds(model.ultrasonic.measure_time_s);
+  EXPECT_TRUE(
+      same(drive(waiting, [&] { EXPECT_TRUE(waiting.clock().WaitFor(both).ok()); }), with_photos));
+  EXPECT_FALSE(same(drive(other_seed, [] {}), with_views));
+}
+
 }  // namespace
 }  // namespace otslam::sim

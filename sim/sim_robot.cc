@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/camera_mount.h"
+#include "sim/random_streams.h"
 
 namespace otslam::sim {
 SideDirections DirectionsOf(hal::Motion motion) {
@@ -50,7 +51,10 @@ SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
       battery_(
           model_.battery, model_.motor.driver_drop_v,
           options_.battery_level < 0.0 ? model_.battery.nominal_level : options_.battery_level),
-      rng_(options_.seed),
+      motion_rng_(RandomStream(options_.seed, kMotionStream)),
+      camera_rng_(RandomStream(options_.seed, kCameraStream)),
+      view_rng_(RandomStream(options_.seed, kViewStream)),
+      ultrasonic_rng_(RandomStream(options_.seed, kUltrasonicStream)),
       faults_(options_.faults, options_.seed),
       // sag_per_minute of the capacity each minute: capacity_ah * sag * 60 amperes.
       sag_current_a_(model_.battery.capacity_ah * options_.faults.battery.sag_per_minute * 60.0),
@@ -103,10 +107,10 @@ hal::Status SimRobot::Run(hal::Motion motion, hal::Duration duration) {
   // Draw in a fixed order whatever the model's sds are, so that changing one sd does not shift
   // every later random number.
   std::normal_distribution<double> unit(0.0, 1.0);
-  const double jitter = model_.variation.duration_sd_s * unit(rng_);
-  const double common = 1.0 + model_.variation.common_speed_sd * unit(rng_);
-  const double left_factor = common * (1.0 + model_.variation.side_speed_sd * unit(rng_));
-  const double right_factor = common * (1.0 + model_.variation.side_speed_sd * unit(rng_));
+  const double jitter = model_.variation.duration_sd_s * unit(motion_rng_);
+  const double common = 1.0 + model_.variation.common_speed_sd * unit(motion_rng_);
+  const double left_factor = common * (1.0 + model_.variation.side_speed_sd * unit(motion_rng_));
+  const double right_factor = common * (1.0 + model_.variation.side_speed_sd * unit(motion_rng_));
   const SideDirections dir = DirectionsOf(motion);
   const double duty = model_.drive.primitive_duty;
   SetSideDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);
@@ -187,10 +191,15 @@ RenderBody SimRobot::Body() const {
 
 cv::Mat SimRobot::RenderView(const Eigen::Isometry3d& T_world_camera,
                              const camera::CameraModel& camera, bool with_robot) {
+  return Render(T_world_camera, camera, with_robot, view_rng_);
+}
+
+cv::Mat SimRobot::Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& camera,
+                         bool with_robot, std::mt19937_64& rng) {
   if (!renderer_) renderer_ = std::make_unique<Renderer>(truth_.world, options_.renderer);
   std::vector<RenderBody> bodies;
   if (with_robot) bodies.push_back(Body());
-  return renderer_->RenderCamera(T_world_camera, camera, rng_, bodies);
+  return renderer_->RenderCamera(T_world_camera, camera, rng, bodies);
 }
 
 hal::Result<hal::Photo> SimRobot::Capture() {
@@ -205,7 +214,7 @@ hal::Result<hal::Photo> SimRobot::Capture() {
   }
   hal::Photo photo;
   try {
-    photo.image = RenderView(CameraPose(), options_.camera, false);
+    photo.image = Render(CameraPose(), options_.camera, false, camera_rng_);
   } catch (const std::runtime_error& e) {
     return hal::Status(hal::StatusCode::kDeviceError, std::string("camera: ") + e.what());
   }
@@ -232,8 +241,8 @@ hal::Result<hal::RangeReading> SimRobot::Measure() {
   }
   std::normal_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double noise = us.noise_sd_m * unit(rng_);
-  const bool missed = uniform(rng_) < us.missed_echo_probability;
+  const double noise = us.noise_sd_m * unit(ultrasonic_rng_);
+  const bool missed = uniform(ultrasonic_rng_) < us.missed_echo_probability;
   Sample();
   hal::RangeReading reading;
   reading.stamp = now_;

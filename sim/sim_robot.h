@@ -1,10 +1,11 @@
 // The simulated robot behind hal::Robot. Time is simulated: it advances only inside the HAL's
 // waits (a timed primitive, a servo move, a photo, a range reading), each of which steps the
 // Box2D physics at its fixed step (ArduPilot SITL style), so a run is as fast as the computer
-// and repeats exactly for the same world, robot model, seed and commands (single-threaded, one
-// seeded generator). What really happened (the true pose, the trajectory, collisions) is kept as
-// ground truth for evaluation code and tests only: the core reaches the robot through the HAL
-// and cannot see it.
+// and repeats exactly for the same world, robot model, seed and commands (single-threaded; one
+// generator per source of chance, each derived from the seed by sim/random_streams.h's rule, so
+// that an extra photo or range reading leaves the motions alone). What really happened (the true
+// pose, the trajectory, collisions) is kept as ground truth for evaluation code and tests only: the
+// core reaches the robot through the HAL and cannot see it.
 #pragma once
 
 #include <cstdint>
@@ -98,7 +99,8 @@ class SimRobot : public hal::Robot,
   // The robot as other cameras see it: its chassis box with the back marker on top.
   RenderBody Body() const;
   // A photo of the world from any camera (the overhead camera of the characterisation), with
-  // the robot's body in it or not. Draws noise from the robot's generator; costs no robot time.
+  // the robot's body in it or not. Its noise draws from the "view" stream (the robot's own
+  // photos draw from "camera"); costs no robot time.
   // Throws std::runtime_error when OSMesa is unusable.
   cv::Mat RenderView(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& camera,
                      bool with_robot);
@@ -127,12 +129,17 @@ class SimRobot : public hal::Robot,
   void Sample();
   // Each side's duty as the motors get it, after a slower or stalled side.
   void SetSideDuty(double left, double right);
+  cv::Mat Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& camera,
+                 bool with_robot, std::mt19937_64& rng);
 
   RobotModel model_;
   SimOptions options_;
   SkidSteer physics_;
   Battery battery_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 motion_rng_;      // per-command variation
+  std::mt19937_64 camera_rng_;      // the robot camera's noise
+  std::mt19937_64 view_rng_;        // other cameras' noise (RenderView)
+  std::mt19937_64 ultrasonic_rng_;  // range noise and missed echoes
   FaultInjector faults_;
   double sag_current_a_ = 0.0;  // the battery sag as a current drawn all the time
   double pan_commanded_rad_ = 0.0;
