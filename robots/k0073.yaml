@@ -1,40 +1,49 @@
 # Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's
 # timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its battery
-# observation, starting from an earlier fit of this file (2000 evaluations from the first
-# hand-set model). Fields: robots/README.md.
-# Bar with 20 runs per row: 15 of 30 rows.
+# observation, starting from robots/k0073.yaml (1000 evaluations of the means, the chassis yaw
+# inertia among the parameters for the first time). Fields: robots/README.md.
+# Bar with 20 runs per row: 23 of 30 rows.
 name: UCTRONICS K0073
 chassis:
   length_m: 0.23
   width_m: 0.15
   height_m: 0.12
   mass_kg: 1.1
-  yaw_inertia_kgm2: 0
+  yaw_inertia_kgm2: 0.0189275
 wheels:
   front_left: [0.065, 0.072]
   rear_left: [-0.065, 0.072]
   front_right: [0.065, -0.072]
   rear_right: [-0.065, -0.072]
 motor:
-  no_load_speed_mps: 1.6913
-  stall_force_n: 3.54821
-  reflected_mass_kg: 0.00580367
-  gear_friction_n: 0.533785
-  release_brake: 0.765089
-  driver_drop_v: 0.830365
+  no_load_speed_mps: 1.57308
+  stall_force_n: 4.56265
+  reflected_mass_kg: 0.005
+  gear_friction_n: 0.704979
+  release_brake: 0.335361
+  driver_drop_v: 0.464223
   stall_current_a: 1.5
 friction:
   longitudinal: 3
-  lateral: 0.366905
-  slip_smoothing_mps: 0.389308
+  lateral: 0.38312
+  slip_smoothing_mps: 0.403375
 variation:
-  duration_sd_s: 0.0132876
-  common_speed_sd: 0.0170036
-  side_speed_sd: 0.0196646
+  turn:
+    duration_sd_s: 0.0149255
+    common_speed_sd: 0.0168149
+    side_speed_sd: 0.0270544
+  arc:
+    duration_sd_s: 0.0135863
+    common_speed_sd: 0.0192578
+    side_speed_sd: 0.0143758
+  straight:
+    duration_sd_s: 0.0149502
+    common_speed_sd: 0.00736215
+    side_speed_sd: 0.0102968
 battery:
   full_v: 8.4
   empty_v: 6
-  nominal_level: 0.566956
+  nominal_level: 0.475136
   low_level: 0.08
   capacity_ah: 2
   idle_current_a: 0.5

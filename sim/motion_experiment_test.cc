@@ -18,10 +18,10 @@ RobotModel DefaultModel() { return LoadRobotModel(OTSLAM_SOURCE_DIR "/robots/k00
 // simulated on ground truth with 20 runs per row and a seed the fit did not see. The model does
 // not meet it on every row yet (README, "What works today"): this test prints each row that
 // misses and holds the fitted model to the number of rows it met when it was fitted, so a
-// change that loses rows fails here. The fit met 15 of 30 with the fit's check seed and 16 with
+// change that loses rows fails here. The fit met 23 of 30 with the fit's check seed and 23 with
 // this one; the guard leaves one row of slack for the last bits that differ between the
 // debug, release and sanitizer builds.
-constexpr int kRowsMeetingTheBar = 15;
+constexpr int kRowsMeetingTheBar = 22;
 
 TEST(MotionTables, DefaultModelAgainstTheBar) {
   const RobotModel model = DefaultModel();

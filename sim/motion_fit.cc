@@ -14,7 +14,7 @@ double Logit(double p) { return std::log(p / (1.0 - p)); }
 double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 RobotModel Quiet(RobotModel model) {
-  model.variation = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) model.variation[k] = {0.0, 0.0, 0.0};
   return model;
 }
 
@@ -27,7 +27,8 @@ std::vector<double> EncodeMeans(const RobotModel& m) {
           Logit(std::clamp(m.motor.release_brake, 0.01, 0.99)),
           std::log(m.friction.longitudinal),
           std::log(m.friction.lateral),
-          std::log(m.friction.slip_smoothing_mps)};
+          std::log(m.friction.slip_smoothing_mps),
+          std::log(m.YawInertia())};
 }
 
 RobotModel DecodeMeans(RobotModel m, const std::vector<double>& x) {
@@ -39,6 +40,7 @@ RobotModel DecodeMeans(RobotModel m, const std::vector<double>& x) {
   m.friction.longitudinal = std::clamp(std::exp(x[5]), 0.05, 3.0);
   m.friction.lateral = std::clamp(std::exp(x[6]), 0.05, 3.0);
   m.friction.slip_smoothing_mps = std::clamp(std::exp(x[7]), 0.005, 0.5);
+  m.chassis.yaw_inertia_kgm2 = std::clamp(std::exp(x[8]), 1e-3, 0.1);
   return m;
 }
 
@@ -49,6 +51,7 @@ double Quantity(motion::MotionKind kind, const motion::MotionMeasure& m) {
 // Stage 2: predicted sd of each row from its sensitivities to the duration and to each side's
 // speed, fitted to the measured sds.
 struct RowSensitivity {
+  motion::MotionKind kind = motion::MotionKind::kTurn;
   double d_duration = 0.0;  // quantity per second of extra motor time
   double d_common = 0.0;    // quantity per relative speed of both sides together
   double d_sides2 = 0.0;    // sum of squared sensitivities to the two sides' relative speed
@@ -65,6 +68,7 @@ std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle
         return Quantity(kind, SimulateRun(quiet, kind, row.t_s, d, settle_s));
       };
       RowSensitivity s;
+      s.kind = kind;
       s.d_duration = (q({kDt, 1, 1}) - q({-kDt, 1, 1})) / (2 * kDt);
       const double dl = (q({0, 1 + kDs, 1}) - q({0, 1 - kDs, 1})) / (2 * kDs);
       const double dr = (q({0, 1, 1 + kDs}) - q({0, 1, 1 - kDs})) / (2 * kDs);
@@ -159,35 +163,42 @@ RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& optio
   model = DecodeMeans(model, means_x);
   log << "means: cost " << before << " -> " << best_cost << " over 30 rows\n";
 
-  // 2. Spread.
+  // 2. Spread, each kind of primitive on its own.
   const std::vector<RowSensitivity> rows = Sensitivities(model, options.settle_s);
-  auto spread_cost = [&](const std::vector<double>& x) {
-    const double sd_t = std::exp(x[0]), sd_c = std::exp(x[1]), sd_s = std::exp(x[2]);
-    double cost = 0.0;
-    for (const RowSensitivity& r : rows) {
-      const double predicted =
-          std::sqrt(r.d_duration * r.d_duration * sd_t * sd_t +
-                    r.d_common * r.d_common * sd_c * sd_c + r.d_sides2 * sd_s * sd_s);
-      const double e = std::log(std::max(predicted, 1e-9) / r.measured_sd);
-      cost += e * e;
-    }
-    return cost;
-  };
-  NelderMeadOptions nm2;
-  nm2.initial_step = 0.5;
-  nm2.max_evaluations = 300;
-  const NelderMeadResult spread =
-      MinimizeNelderMead(spread_cost,
-                         {std::log(std::max(start.variation.duration_sd_s, 1e-3)),
-                          std::log(std::max(start.variation.common_speed_sd, 1e-3)),
-                          std::log(std::max(start.variation.side_speed_sd, 1e-3))},
-                         nm2);
-  model.variation.duration_sd_s = std::min(0.2, std::exp(spread.x[0]));
-  model.variation.common_speed_sd = std::min(0.49, std::exp(spread.x[1]));
-  model.variation.side_speed_sd = std::min(0.49, std::exp(spread.x[2]));
-  log << "spread: duration sd " << model.variation.duration_sd_s << " s, side speed sd "
-      << model.variation.side_speed_sd << ", common speed sd " << model.variation.common_speed_sd
-      << " (log-ratio cost " << spread.cost << ")\n";
+  for (motion::MotionKind kind : motion::kMotionKinds) {
+    CommandVariation& variation = model.variation[static_cast<int>(kind)];
+    auto spread_cost = [&](const std::vector<double>& x) {
+      const double sd_t = std::exp(x[0]), sd_c = std::exp(x[1]), sd_s = std::exp(x[2]);
+      double cost = 0.0;
+      for (const RowSensitivity& r : rows) {
+        if (r.kind != kind) continue;
+        const double predicted =
+            std::sqrt(r.d_duration * r.d_duration * sd_t * sd_t +
+                      r.d_common * r.d_common * sd_c * sd_c + r.d_sides2 * sd_s * sd_s);
+        // Log-ratio to the measured sd, and steeply beyond 1.6x (the bar allows 2x; ten runs
+        // per row scatter the sample sd by about a quarter).
+        const double e = std::abs(std::log(std::max(predicted, 1e-9) / r.measured_sd));
+        const double beyond = std::max(0.0, e - std::log(1.6));
+        cost += e * e + 20.0 * beyond * beyond;
+      }
+      return cost;
+    };
+    NelderMeadOptions nm2;
+    nm2.initial_step = 0.5;
+    nm2.max_evaluations = 400;
+    const NelderMeadResult spread =
+        MinimizeNelderMead(spread_cost,
+                           {std::log(std::max(variation.duration_sd_s, 1e-3)),
+                            std::log(std::max(variation.common_speed_sd, 1e-3)),
+                            std::log(std::max(variation.side_speed_sd, 1e-3))},
+                           nm2);
+    variation.duration_sd_s = std::min(0.2, std::exp(spread.x[0]));
+    variation.common_speed_sd = std::min(0.49, std::exp(spread.x[1]));
+    variation.side_speed_sd = std::min(0.49, std::exp(spread.x[2]));
+    log << "spread, " << motion::MotionKindName(kind) << ": duration sd " << variation.duration_sd_s
+        << " s, common speed sd " << variation.common_speed_sd << ", side speed sd "
+        << variation.side_speed_sd << " (cost " << spread.cost << ")\n";
+  }
 
   // 3. Battery.
   MotionFitReport local;

@@ -2,9 +2,10 @@
 // simulated motion characterisation (on ground truth) matches the thesis's Tables 3.3-3.5, and
 // its battery parameters until the thesis's battery observation holds (full charge: a 0.5 s turn
 // like the 0.6 s row; nearly flat: like the 0.4 s row). Three stages:
-//   1. means: Nelder-Mead over the motor and friction parameters on runs without variation;
-//   2. spread: the duration and side-speed sds from each row's sensitivities (finite
-//      differences), matched to the measured sds on a log scale;
+//   1. means: Nelder-Mead over the motor and friction parameters and the chassis's yaw inertia,
+//      on runs without variation;
+//   2. spread: for each kind of primitive, its duration, common-speed and side-speed sds from
+//      each row's sensitivities (finite differences), matched to the measured sds on a log scale;
 //   3. battery: the supply factors that move a 0.5 s turn onto the 0.6 s and 0.4 s rows, solved
 //      for the motor driver's voltage drop and the nominal state of charge.
 #pragma once

@@ -1,5 +1,6 @@
 #include "sim/robot_model.h"
 
+#include <cassert>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -30,6 +31,15 @@ io::YamlField Section(const io::YamlField& root, const std::string& key,
 }
 
 }  // namespace
+
+CommandVariation& VariationModel::operator[](int kind) {
+  assert(kind >= 0 && kind < 3);
+  return kind == 0 ? turn : kind == 1 ? arc : straight;
+}
+
+const CommandVariation& VariationModel::operator[](int kind) const {
+  return const_cast<VariationModel&>(*this)[kind];
+}
 
 double RobotModel::YawInertia() const {
   if (chassis.yaw_inertia_kgm2 > 0.0) return chassis.yaw_inertia_kgm2;
@@ -69,10 +79,13 @@ bool RobotModel::IsValid(std::string* error) const {
   if (!(friction.longitudinal > 0 && friction.lateral > 0 && friction.slip_smoothing_mps > 0)) {
     return fail("friction coefficients and the slip smoothing must be positive");
   }
-  if (!(variation.duration_sd_s >= 0 && variation.common_speed_sd >= 0 &&
-        variation.common_speed_sd < 0.5 && variation.side_speed_sd >= 0 &&
-        variation.side_speed_sd < 0.5)) {
-    return fail("variation: sds must be >= 0 and the speed sds below 0.5");
+  for (int k = 0; k < 3; ++k) {
+    const CommandVariation& v = variation[k];
+    if (!(v.duration_sd_s >= 0 && v.duration_sd_s <= 0.2 && v.common_speed_sd >= 0 &&
+          v.common_speed_sd < 0.5 && v.side_speed_sd >= 0 && v.side_speed_sd < 0.5)) {
+      return fail(
+          "variation: sds must be >= 0, the duration's at most 0.2 s, the speeds' below 0.5");
+    }
   }
   const BatteryModel& b = battery;
   if (!(b.empty_v > motor.driver_drop_v && b.full_v > b.empty_v)) {
@@ -146,11 +159,14 @@ RobotModel ParseRobotModel(const std::string& text, const std::filesystem::path&
   m.friction.lateral = friction.Required("lateral").Number(0.01, 3.0);
   m.friction.slip_smoothing_mps = friction.Required("slip_smoothing_mps").Number(1e-4, 0.5);
 
-  const auto variation =
-      Section(root, "variation", {"duration_sd_s", "common_speed_sd", "side_speed_sd"});
-  m.variation.duration_sd_s = variation.Required("duration_sd_s").Number(0.0, 0.2);
-  m.variation.common_speed_sd = variation.Required("common_speed_sd").Number(0.0, 0.49);
-  m.variation.side_speed_sd = variation.Required("side_speed_sd").Number(0.0, 0.49);
+  const auto variation = Section(root, "variation", {"turn", "arc", "straight"});
+  for (int k = 0; k < 3; ++k) {
+    const auto kind = Section(variation, kVariationKinds[k],
+                              {"duration_sd_s", "common_speed_sd", "side_speed_sd"});
+    m.variation[k].duration_sd_s = kind.Required("duration_sd_s").Number(0.0, 0.2);
+    m.variation[k].common_speed_sd = kind.Required("common_speed_sd").Number(0.0, 0.49);
+    m.variation[k].side_speed_sd = kind.Required("side_speed_sd").Number(0.0, 0.49);
+  }
 
   const auto battery =
       Section(root, "battery",
@@ -243,10 +259,13 @@ std::string RobotModelToYaml(const RobotModel& m, const std::string& header) {
     << "  longitudinal: " << m.friction.longitudinal << "\n"
     << "  lateral: " << m.friction.lateral << "\n"
     << "  slip_smoothing_mps: " << m.friction.slip_smoothing_mps << "\n";
-  o << "variation:\n"
-    << "  duration_sd_s: " << m.variation.duration_sd_s << "\n"
-    << "  common_speed_sd: " << m.variation.common_speed_sd << "\n"
-    << "  side_speed_sd: " << m.variation.side_speed_sd << "\n";
+  o << "variation:\n";
+  for (int k = 0; k < 3; ++k) {
+    o << "  " << kVariationKinds[k] << ":\n"
+      << "    duration_sd_s: " << m.variation[k].duration_sd_s << "\n"
+      << "    common_speed_sd: " << m.variation[k].common_speed_sd << "\n"
+      << "    side_speed_sd: " << m.variation[k].side_speed_sd << "\n";
+  }
   o << "battery:\n"
     << "  full_v: " << m.battery.full_v << "\n"
     << "  empty_v: " << m.battery.empty_v << "\n"

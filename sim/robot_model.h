@@ -46,12 +46,28 @@ struct FrictionModel {
   double slip_smoothing_mps = 0.02;
 };
 
-// Random variation drawn once per drive command.
-struct VariationModel {
-  double duration_sd_s = 0.01;    // the Pi's timing: motors run for t + N(0, sd)
-  double common_speed_sd = 0.02;  // relative, both sides together (supply, PWM timing)
+// Random variation drawn once per timed primitive, for each kind of primitive on its own: a turn
+// in place skids all four wheels sideways, an arc pivots on its stopped side, a straight run
+// only rolls, so each meets the floor differently and the thesis measured a different spread for
+// each (the sd columns of Tables 3.3-3.5). The effective duration spread holds the Pi's timing
+// and the motors' start, which also differ with the load.
+struct CommandVariation {
+  double duration_sd_s = 0.01;    // the motors run for t + N(0, sd)
+  double common_speed_sd = 0.02;  // relative, both sides together (supply, grip of the floor)
   double side_speed_sd = 0.03;    // relative, each side independently
 };
+
+struct VariationModel {
+  CommandVariation turn;      // turn left, turn right
+  CommandVariation arc;       // arc left, arc right
+  CommandVariation straight;  // forward, backward
+
+  // By kind in the tables' order, as motion::MotionKind counts: 0 turn, 1 arc, 2 straight.
+  CommandVariation& operator[](int kind);
+  const CommandVariation& operator[](int kind) const;
+};
+// The kinds' keys in the file, in the same order.
+inline constexpr std::array<const char*, 3> kVariationKinds = {"turn", "arc", "straight"};
 
 struct BatteryModel {
   double full_v = 8.4;  // two Li-ion cells

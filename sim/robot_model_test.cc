@@ -78,8 +78,8 @@ TEST(RobotModel, BrokenFilesNameTheFieldAndLine) {
   EXPECT_THAT(ErrorWith("physics_step_s: 0.001", "physics_step_s: 0.01"),
               HasSubstr("field 'physics_step_s': expected a number from 1e-05 to 0.001"));
   EXPECT_THAT(ErrorWith("variation:\n", "variations:\n"), HasSubstr("unknown key"));
-  EXPECT_THAT(ErrorWith("  duration_sd_s: ", "  duration_sd: "),
-              HasSubstr("field 'variation.duration_sd': unknown key"));
+  EXPECT_THAT(ErrorWith("    duration_sd_s: ", "    duration_sd: "),
+              HasSubstr("field 'variation.turn.duration_sd': unknown key"));
 }
 
 TEST(RobotModel, InconsistentPartsAreRejected) {

@@ -29,6 +29,19 @@ SideDirections DirectionsOf(hal::Motion motion) {
   return {0.0, 0.0};
 }
 
+const CommandVariation& VariationOf(const VariationModel& variation, hal::Motion motion) {
+  switch (motion) {
+    case hal::Motion::kTurnLeft:
+    case hal::Motion::kTurnRight:
+      return variation.turn;
+    case hal::Motion::kArcLeft:
+    case hal::Motion::kArcRight:
+      return variation.arc;
+    default:
+      return variation.straight;
+  }
+}
+
 bool SimOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& why) {
     if (error) *error = why;
@@ -106,11 +119,12 @@ hal::Status SimRobot::Run(hal::Motion motion, hal::Duration duration) {
   if (motion == hal::Motion::kStop) return Stop();
   // Draw in a fixed order whatever the model's sds are, so that changing one sd does not shift
   // every later random number.
+  const CommandVariation& variation = VariationOf(model_.variation, motion);
   std::normal_distribution<double> unit(0.0, 1.0);
-  const double jitter = model_.variation.duration_sd_s * unit(motion_rng_);
-  const double common = 1.0 + model_.variation.common_speed_sd * unit(motion_rng_);
-  const double left_factor = common * (1.0 + model_.variation.side_speed_sd * unit(motion_rng_));
-  const double right_factor = common * (1.0 + model_.variation.side_speed_sd * unit(motion_rng_));
+  const double jitter = variation.duration_sd_s * unit(motion_rng_);
+  const double common = 1.0 + variation.common_speed_sd * unit(motion_rng_);
+  const double left_factor = common * (1.0 + variation.side_speed_sd * unit(motion_rng_));
+  const double right_factor = common * (1.0 + variation.side_speed_sd * unit(motion_rng_));
   const SideDirections dir = DirectionsOf(motion);
   const double duty = model_.drive.primitive_duty;
   SetSideDuty(dir.left * duty * left_factor, dir.right * duty * right_factor);

@@ -33,6 +33,8 @@ struct SideDirections {
   double right = 0.0;
 };
 SideDirections DirectionsOf(hal::Motion motion);
+// The spread a timed primitive draws from (forward and backward: the straight one).
+const CommandVariation& VariationOf(const VariationModel& variation, hal::Motion motion);
 
 struct SimOptions {
   geometry::Pose2 start;        // robot frame B in the world frame W

@@ -71,7 +71,8 @@ void AddFitMotionCommand(CLI::App& app, Context& context) {
             "timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its "
             "battery\n"
             "observation, starting from " +
-            args->model + ". Fields: robots/README.md.\n" + "Bar with " +
+            args->model + " (" + std::to_string(report.evaluations) +
+            " evaluations of the means). Fields: robots/README.md.\n" + "Bar with " +
             std::to_string(args->runs) + " runs per row: " + std::to_string(30 - failures) +
             " of 30 rows.";
         sim::SaveRobotModel(args->out, fitted, header);
