@@ -25,8 +25,9 @@ double SecondsSince(Clock::time_point start) {
 // This process's CPU time: the wall clock overstates the cost on a shared machine.
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Drives along the arena: forward while the ultrasonic sees more than 35 cm, else turns left by
-// two 0.5 s arcs (the thesis's evasion), a photo at every stop.
+// Drives about the arena: forward while the ultrasonic sees more than 35 cm ahead, else turns
+// left in place by 0.3 s at a time until it does, a photo at every stop. (Turning by arcs, as an
+// earlier version did, travels up to 10 cm toward the wall it evades and scraped it.)
 struct DriveFigures {
   double simulated_s = 0.0;
   double wall_s = 0.0;
@@ -53,17 +54,10 @@ DriveFigures ScriptedDrive(const sim::World& world, const sim::RobotModel& model
   while (robot.clock().Now() < hal::Seconds(120.0)) {
     auto reading = robot.range().Measure();
     const bool blocked = reading.ok() && reading->distance_m && *reading->distance_m < 0.35;
-    if (blocked) {
-      for (int i = 0; i < 2; ++i) {
-        (void)robot.drive().Run(hal::Motion::kArcLeft, hal::Seconds(0.5));
-        ++f.primitives;
-        stop_and_look();
-      }
-    } else {
-      (void)robot.drive().Run(hal::Motion::kForward, hal::Seconds(0.2));
-      ++f.primitives;
-      stop_and_look();
-    }
+    (void)robot.drive().Run(blocked ? hal::Motion::kTurnLeft : hal::Motion::kForward,
+                            hal::Seconds(blocked ? 0.3 : 0.2));
+    ++f.primitives;
+    stop_and_look();
   }
   f.wall_s = SecondsSince(start);
   f.cpu_s = CpuSeconds() - cpu_start;

@@ -33,12 +33,13 @@ follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tol
          range_clearance_m: 0.10}
 
 # What the simulated robot's primitives do, measured on it (robots/k0073.yaml as fitted by
-# `otslam fit-motion`, nominal battery, open floor, five runs per duration from rest; turns the
-# mean of left and right). tests/navigate/motion_tables_test.cc checks they still hold. With the
-# fitted model they lie close to the thesis's Table 3.5 (advance) and Table 3.3 (turn), as they
-# should; a real robot would put its own measured tables here.
+# `otslam fit-motion`, nominal battery, open floor, 100 runs per duration from rest, left turns:
+# the model is symmetric; `otslam characterize --ground-truth --runs 100 --out DIR`, the means of
+# straight.csv and turn.csv). tests/navigate/motion_tables_test.cc checks they still hold. With
+# the fitted model they lie close to the thesis's Table 3.5 (advance) and Table 3.3 (turn), as
+# they should; a real robot would put its own measured tables here.
 tables:
-  advance_m: [[0.1, 0.0185], [0.2, 0.0619], [0.3, 0.1266], [0.4, 0.1803], [0.5, 0.2306],
-              [0.6, 0.2767], [0.8, 0.3934], [1.0, 0.5148]]
-  turn_deg: [[0.1, 9.74], [0.2, 23.23], [0.3, 37.83], [0.4, 55.49], [0.5, 70.13], [0.6, 87.50],
-             [0.8, 119.80], [1.0, 152.77]]
+  advance_m: [[0.1, 0.0267], [0.2, 0.0741], [0.3, 0.1293], [0.4, 0.1832], [0.5, 0.2391],
+              [0.6, 0.2918], [0.8, 0.4030], [1.0, 0.5111]]
+  turn_deg: [[0.1, 6.78], [0.2, 19.11], [0.3, 34.36], [0.4, 50.15], [0.5, 67.11], [0.6, 83.73],
+             [0.8, 119.61], [1.0, 154.94]]
