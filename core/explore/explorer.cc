@@ -516,12 +516,12 @@ bool Explorer::OrientationAdjust() {
       orientation_turn_sign_ > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
   if (!Drive(turn, options_.orientation_turn_s)) return false;
   error_before_adjust_ = pending_error_;
+  // Dead reckoning with what an adjust turned when it was last measured (CheckOrientation): a
+  // few adjusts in a row at the table's angle put the heading off by more than the gates allow.
   if (predicted_base_) {
-    predicted_base_ =
-        *predicted_base_ *
-        geometry::Pose2{
-            0.0, 0.0,
-            orientation_turn_sign_ * options_.turn_table.AmountFor(options_.orientation_turn_s)};
+    const double turned =
+        measured_turn_rad_.value_or(options_.turn_table.AmountFor(options_.orientation_turn_s));
+    predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, orientation_turn_sign_ * turned};
   }
   return true;
 }
