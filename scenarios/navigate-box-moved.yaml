@@ -16,7 +16,7 @@ mission:
   navigate:
     config: navigate-sim.yaml
     map: maps/thesis-test1.json
-    goal: [1.70, 0.90]
+    goal: [1.70, 0.30]
     compare: [variable]
 expect:
   no_collision: true

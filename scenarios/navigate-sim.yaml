@@ -29,7 +29,8 @@ look: {sweep_pans_deg: [-90, -60, -30, 0, 30, 60, 90], sure_matched: 3, max_half
 # Algorithm 1: arrived within 10 cm; the variable advance takes the longest step of the advance
 # table not beyond the remaining distance. The constant advance's 0.2 s is ours.
 follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tolerance_deg: 6,
-         adapt_gains: true, track_gate_m: 0.25, track_min_matched: 2, max_steps: 150,
+         adapt_gains: true, track_drift_m: 0.06, track_turn_drift_deg: 10,
+         track_drift_fraction: 0.3, track_min_matched: 2, max_steps: 150,
          range_clearance_m: 0.10}
 
 # What the simulated robot's primitives do, measured on it (robots/k0073.yaml as fitted by

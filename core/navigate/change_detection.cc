@@ -4,12 +4,16 @@
 #include <cstdio>
 
 #include "core/map/frames.h"
+#include "core/util/log.h"
 
 namespace otslam::navigate {
 
 bool ChangeOptions::IsValid(std::string* error) const {
-  if (confirmations < 1 || !(same_place_m > 0.0) || min_matched_to_judge < 1) {
-    *error = "changes: confirmations and min_matched_to_judge at least 1, same_place_m positive";
+  if (confirmations < 1 || missing_confirmations < 1 || !(same_place_m > 0.0) ||
+      min_matched_to_judge < 1 || !(evidence_max_range_m > 0.0) || !(min_move_m >= 0.0)) {
+    *error =
+        "changes: confirmations and min_matched_to_judge at least 1, same_place_m and "
+        "evidence_max_range_m positive, min_move_m not negative";
     return false;
   }
   return true;
@@ -42,7 +46,10 @@ void ChangeDetector::Vote(const MapChange& change, std::vector<MapChange>& confi
   });
   if (same == pending_.end()) same = pending_.insert(pending_.end(), Pending{change, 0});
   ++same->votes;
-  if (same->votes >= options_.confirmations) {
+  LOG_DEBUG("change vote " << same->votes << ": " << change.Describe());
+  const int needed = change.kind == MapChange::Kind::kMissing ? options_.missing_confirmations
+                                                              : options_.confirmations;
+  if (same->votes >= needed) {
     confirmed.push_back(same->change);
     pending_.erase(same);
   }
@@ -61,22 +68,32 @@ std::vector<MapChange> ChangeDetector::Observe(const geometry::Pose2& pose,
     return std::find_if(markers.begin(), markers.end(),
                         [&](const MapMarkerPose& m) { return m.key == key; });
   };
+  // A marker seen where the map has it: the votes that it is missing or moved were wrong.
+  for (const auto& [s, key] : at.matches) {
+    std::erase_if(pending_, [&](const Pending& p) {
+      return p.change.key == key && p.change.kind != MapChange::Kind::kNew;
+    });
+  }
   // Seen where the map has nothing of its ID.
   std::vector<char> matched(seen.size(), 0);
   for (const auto& [s, key] : at.matches) matched[s] = 1;
-  std::vector<int> moved_keys;
+  std::vector<int> seen_keys;  // map markers seen, if not quite where the map has them
   for (size_t s = 0; s < seen.size(); ++s) {
-    if (matched[s] || seen[s].id == options_.wall_marker_id) continue;
+    if (matched[s] || seen[s].id == options_.wall_marker_id ||
+        seen[s].range_m > options_.evidence_max_range_m) {
+      continue;
+    }
     MapChange change;
     change.id = seen[s].id;
     change.to = at.pose * Eigen::Vector2d(seen[s].T_base_marker.translation().head<2>());
     const auto same_id = std::find_if(markers.begin(), markers.end(),
                                       [&](const MapMarkerPose& m) { return m.id == change.id; });
     if (same_id != markers.end()) {
+      change.from = same_id->T_map_marker.translation().head<2>();
+      seen_keys.push_back(same_id->key);
+      if ((change.to - change.from).norm() < options_.min_move_m) continue;
       change.kind = MapChange::Kind::kMoved;
       change.key = same_id->key;
-      change.from = same_id->T_map_marker.translation().head<2>();
-      moved_keys.push_back(change.key);
     } else {
       change.kind = MapChange::Kind::kNew;
     }
@@ -86,7 +103,7 @@ std::vector<MapChange> ChangeDetector::Observe(const geometry::Pose2& pose,
   for (int key : at.missed_keys) {
     const auto m = find_key(key);
     if (m == markers.end() || m->id == options_.wall_marker_id ||
-        std::count(moved_keys.begin(), moved_keys.end(), key) > 0) {
+        std::count(seen_keys.begin(), seen_keys.end(), key) > 0) {
       continue;
     }
     MapChange change;

@@ -3,7 +3,8 @@
 // marker the map says the camera should see but which is not there is "missing", and a marker
 // seen where the map has nothing of its ID is "moved" (when the map has its ID elsewhere) or
 // "new". A detector miss or a false detection must not rewrite the map, so a change is reported
-// only once `confirmations` stops agree on it. Then the map is updated (a new version: the
+// only once several stops agree on it, and a stop that sees the marker where the map has it
+// cancels the votes against it. Then the map is updated (a new version: the
 // marker moved, removed or added; the old versions are kept) and its layout rebuilt, so the
 // route can be replanned around a box that moved. A missing marker's box stays an obstacle.
 #pragma once
@@ -16,10 +17,19 @@
 namespace otslam::navigate {
 
 struct ChangeOptions {
-  int confirmations = 2;         // stops that must agree before a change is made
+  // Stops that must agree before a change is made. A marker seen where the map does not have
+  // it is positive evidence; one not seen where it should be may only be the detector missing
+  // it at range or at a slant, so a missing marker needs more stops.
+  int confirmations = 2;
+  int missing_confirmations = 3;
   double same_place_m = 0.12;    // sightings of one change closer than this agree
   int wall_marker_id = 1;        // walls do not move: only obstacle markers are tracked
   int min_matched_to_judge = 2;  // the stop's pose must rest on this many unchanged markers
+  // A sighting says where a marker is only from this close (pose errors grow with range)...
+  double evidence_max_range_m = 1.0;
+  // ... and that it moved only when this far from where the map has it (closer, it is the
+  // same marker seen poorly: its facing off the match gate).
+  double min_move_m = 0.15;
   bool IsValid(std::string* error) const;
 };
 

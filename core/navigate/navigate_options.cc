@@ -92,8 +92,9 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
   }
   if (auto f = config.Optional("follow")) {
     f->ExpectOnlyKeys({"advance", "constant_advance_s", "arrive_m", "heading_tolerance_deg",
-                       "min_turn_s", "adapt_gains", "track_gate_m", "track_min_matched",
-                       "max_steps", "range_clearance_m"});
+                       "min_turn_s", "adapt_gains", "track_drift_m", "track_turn_drift_deg",
+                       "track_drift_fraction", "track_min_matched", "max_steps",
+                       "range_clearance_m"});
     if (auto a = f->Optional("advance"))
       fo.advance = a->Choice({"constant", "variable"}) == "constant" ? AdvanceMode::kConstant
                                                                      : AdvanceMode::kVariable;
@@ -102,7 +103,9 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     fo.heading_tolerance_rad = DegreesOr(*f, "heading_tolerance_deg", fo.heading_tolerance_rad);
     fo.min_turn_s = f->PositiveNumberOr("min_turn_s", fo.min_turn_s);
     fo.adapt_gains = f->BoolOr("adapt_gains", fo.adapt_gains);
-    fo.track_gate_m = f->PositiveNumberOr("track_gate_m", fo.track_gate_m);
+    fo.track_drift_m = f->PositiveNumberOr("track_drift_m", fo.track_drift_m);
+    fo.track_turn_drift_rad = DegreesOr(*f, "track_turn_drift_deg", fo.track_turn_drift_rad);
+    if (auto d = f->Optional("track_drift_fraction")) fo.track_drift_fraction = d->Number(0.0, 1.0);
     fo.track_min_matched = f->IntegerOr("track_min_matched", fo.track_min_matched);
     fo.max_steps = f->IntegerOr("max_steps", fo.max_steps);
     if (auto c = f->Optional("range_clearance_m")) fo.range_clearance_m = c->Number(0.0, 1.0);

@@ -63,6 +63,13 @@ const char* VerdictName(Relocalisation::Verdict verdict) {
   return "?";
 }
 
+std::string PoseText(const geometry::Pose2& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.1f, %.1f) cm, %.1f deg", 100 * p.x, 100 * p.y,
+                p.yaw * 180.0 / M_PI);
+  return text;
+}
+
 namespace {
 
 Eigen::Vector2d FloorXY(const Eigen::Isometry3d& T) { return T.translation().head<2>(); }
@@ -210,13 +217,6 @@ std::vector<int> Missed(const geometry::Pose2& pose, const std::vector<char>& ma
   return keys;
 }
 
-std::string PoseText(const geometry::Pose2& p) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%.1f, %.1f) cm, %.1f deg", 100 * p.x, 100 * p.y,
-                p.yaw * 180.0 / M_PI);
-  return text;
-}
-
 // The pose refined on its matches, without the misses (the costly part, left for the few
 // distinct candidates).
 Candidate FitPose(const geometry::Pose2& start, const std::vector<SeenMarker>& seen,
@@ -277,16 +277,27 @@ Candidate ScorePose(const geometry::Pose2& start, const std::vector<SeenMarker>&
   return c;
 }
 
-Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
-                          const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
-                          const ViewModel& view, const RelocaliseOptions& options) {
+namespace {
+
+// Relocalise and RelocaliseNear: every pairing of a seen marker with a map marker of its ID
+// (and the `seeds`) refined, those `allowed` kept, merged into distinct answers and decided.
+template <typename Allowed>
+Relocalisation RelocaliseWhere(const std::vector<SeenMarker>& sightings,
+                               const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
+                               const ViewModel& view, const RelocaliseOptions& options,
+                               const std::vector<geometry::Pose2>& seeds, Allowed allowed) {
   Relocalisation result;
   result.seen = MergeSightings(sightings, options.same_marker_m);
   const std::vector<SeenMarker>& seen = result.seen;
   std::vector<Candidate> all;
+  const auto propose = [&](const geometry::Pose2& start) {
+    Candidate c = FitPose(start, seen, map_markers, options);
+    if (allowed(c.pose)) all.push_back(std::move(c));
+  };
+  for (const geometry::Pose2& seed : seeds) propose(seed);
   for (const SeenMarker& s : seen) {
     for (const MapMarkerPose& m : map_markers) {
-      if (m.id == s.id) all.push_back(FitPose(PoseFromPair(s, m), seen, map_markers, options));
+      if (m.id == s.id) propose(PoseFromPair(s, m));
     }
   }
   std::sort(all.begin(), all.end(), Better);
@@ -315,6 +326,27 @@ Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
 
   Decide(result, options);
   return result;
+}
+
+}  // namespace
+
+Relocalisation Relocalise(const std::vector<SeenMarker>& sightings,
+                          const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
+                          const ViewModel& view, const RelocaliseOptions& options) {
+  return RelocaliseWhere(sightings, map_markers, layout, view, options, {},
+                         [](const geometry::Pose2&) { return true; });
+}
+
+Relocalisation RelocaliseNear(const std::vector<SeenMarker>& sightings,
+                              const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
+                              const ViewModel& view, const RelocaliseOptions& options,
+                              const PoseGate& gate) {
+  return RelocaliseWhere(
+      sightings, map_markers, layout, view, options, {gate.predicted},
+      [&](const geometry::Pose2& p) {
+        return std::hypot(p.x - gate.predicted.x, p.y - gate.predicted.y) < gate.distance_m &&
+               std::abs(geometry::WrapAngle(p.yaw - gate.predicted.yaw)) < gate.yaw_rad;
+      });
 }
 
 void Decide(Relocalisation& result, const RelocaliseOptions& options) {

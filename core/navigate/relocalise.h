@@ -85,6 +85,9 @@ struct Relocalisation {
 };
 const char* VerdictName(Relocalisation::Verdict verdict);
 
+// A pose for a person: "(x, y) cm, yaw deg".
+std::string PoseText(const geometry::Pose2& p);
+
 // What the camera is and where photos were taken from, to tell which map markers were in view.
 struct ViewModel {
   camera::CameraModel camera = camera::ThesisCamera();
@@ -96,6 +99,22 @@ struct ViewModel {
 Relocalisation Relocalise(const std::vector<SeenMarker>& seen,
                           const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
                           const ViewModel& view, const RelocaliseOptions& options);
+
+// Where the robot may be after a timed motion from a known pose: the motion's prediction and how
+// far from it the truth may lie.
+struct PoseGate {
+  geometry::Pose2 predicted;
+  double distance_m = 0.10;
+  double yaw_rad = 0.2;
+};
+
+// Relocalise among the poses within `gate` only (tracking along a route): a far pose that fits
+// the few wall markers of one photo as well is not a candidate, so it is never taken, and two
+// distinct answers within the gate are still ambiguous. The prediction itself is tried too.
+Relocalisation RelocaliseNear(const std::vector<SeenMarker>& seen,
+                              const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
+                              const ViewModel& view, const RelocaliseOptions& options,
+                              const PoseGate& gate);
 
 // The verdict on `result.candidates` (best first): no match when the best explains fewer than
 // min_matched markers, ambiguous when another scores within min_margin of it. Relocalise ends

@@ -176,5 +176,26 @@ TEST(Relocalise, ScorePoseAtTheTruthMatchesEverythingSeen) {
   EXPECT_LT(c.residual_m, 1e-6);
 }
 
+TEST(Relocalise, NearAPredictionTwoWallMarkersDecide) {
+  // Facing the south wall from the middle of the arena: two wall markers, which the wall
+  // markers of the other side and of the other half of this wall fit as well.
+  const std::vector<MapMarkerPose> arena = testing::ThesisArena();
+  const Layout layout = LayoutFromMarkers(arena, LayoutOptions{});
+  const geometry::Pose2 truth{1.35, 0.95, -M_PI / 2};
+  const std::vector<SeenMarker> seen = See(truth, 0.0, arena, nullptr, 0.0);
+  ASSERT_EQ(seen.size(), 2u);
+  const RelocaliseOptions options;
+  const Relocalisation anywhere = Relocalise(seen, arena, layout, View({0.0}), options);
+  EXPECT_EQ(anywhere.verdict, Relocalisation::Verdict::kAmbiguous);
+  // After a motion the tables predicted a few centimetres and degrees off.
+  const PoseGate gate{{1.39, 0.92, -M_PI / 2 + 0.12}, 0.10, 0.25};
+  const Relocalisation near = RelocaliseNear(seen, arena, layout, View({0.0}), options, gate);
+  ASSERT_EQ(near.verdict, Relocalisation::Verdict::kLocalised) << near.why;
+  EXPECT_TRUE(Near(near.chosen()->pose, truth));
+  // Predicted far off (30 cm), the truth is not in the gate, nor anything else.
+  const PoseGate wrong{{1.05, 0.95, -M_PI / 2}, 0.10, 0.25};
+  EXPECT_EQ(RelocaliseNear(seen, arena, layout, View({0.0}), options, wrong).chosen(), nullptr);
+}
+
 }  // namespace
 }  // namespace otslam::navigate

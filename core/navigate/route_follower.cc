@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/util/log.h"
+
 namespace otslam::navigate {
 
 const char* AdvanceModeName(AdvanceMode mode) {
@@ -13,11 +15,13 @@ const char* AdvanceModeName(AdvanceMode mode) {
 
 bool FollowOptions::IsValid(std::string* error) const {
   if (!(constant_advance_s > 0.0) || !(arrive_m > 0.0) || !(heading_tolerance_rad > 0.0) ||
-      !(min_turn_s > 0.0) || !(track_gate_m > 0.0) || track_min_matched < 1 || max_steps < 1 ||
+      !(min_turn_s > 0.0) || !(track_drift_m > 0.0) || !(track_turn_drift_rad > 0.0) ||
+      !(track_drift_fraction >= 0.0) || track_min_matched < 1 || max_steps < 1 ||
       !(range_clearance_m >= 0.0)) {
     *error =
-        "follow: constant_advance_s, arrive_m, heading_tolerance, min_turn_s and track_gate_m "
-        "positive; track_min_matched and max_steps at least 1; range_clearance_m not negative";
+        "follow: constant_advance_s, arrive_m, heading_tolerance, min_turn_s, track_drift and "
+        "track_turn_drift positive; track_drift_fraction and range_clearance_m not negative; "
+        "track_min_matched and max_steps at least 1";
     return false;
   }
   return plan.IsValid(error) && look.IsValid(error);
@@ -94,16 +98,15 @@ std::optional<double> RouteFollower::AdvanceTheRangeAllows(double seconds, Follo
   return std::nullopt;
 }
 
-bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& step,
-                               FollowResult& result, StopView& stop) {
-  // Straight ahead first, then outwards, until enough markers are matched.
+bool RouteFollower::Relocalise(const PoseGate& gate, FollowStep& step, FollowResult& result,
+                               StopView& stop) {
+  // Straight ahead first, then outwards, until the markers seen decide the pose near the
+  // prediction.
   const std::vector<double> pans = {0.0,       M_PI / 6, -M_PI / 6, M_PI / 3,
                                     -M_PI / 3, M_PI / 2, -M_PI / 2};
-  // The tables are least sure about turns: a few headings around the prediction are tried.
-  const double offsets_deg[] = {0, 10, -10, 20, -20, 30, -30, 45, -45};
   RelocaliseOptions tracking = options_.look.relocalise;
-  tracking.match_gate_m = options_.track_gate_m;
-  Candidate best;
+  tracking.min_matched = options_.track_min_matched;
+  std::optional<Candidate> best;
   for (double pan : pans) {
     hal::Result<std::vector<SeenMarker>> seen = PhotographAt(robot_, detect_, map_.mount, pan);
     if (!seen.ok()) {
@@ -113,22 +116,19 @@ bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& ste
     ++step.photos;
     stop.sightings.insert(stop.sightings.end(), seen.value().begin(), seen.value().end());
     stop.pans_rad.push_back(robot_.pan().Angle());
-    const std::vector<SeenMarker> merged = MergeSightings(stop.sightings, tracking.same_marker_m);
+    if (seen.value().empty()) continue;  // nothing new to decide on
     const ViewModel view{map_.camera, map_.mount, stop.pans_rad};
-    for (double offset : offsets_deg) {
-      geometry::Pose2 guess = predicted;
-      guess.yaw = geometry::WrapAngle(guess.yaw + offset * M_PI / 180.0);
-      Candidate c = ScorePose(guess, merged, map_.markers, map_.layout, view, tracking);
-      if (c.matched > best.matched ||
-          (c.matched == best.matched && c.matched > 0 && c.residual_m < best.residual_m)) {
-        best = std::move(c);
-      }
-      if (best.matched >= options_.track_min_matched && offset == 0) break;
+    const Relocalisation near =
+        RelocaliseNear(stop.sightings, map_.markers, map_.layout, view, tracking, gate);
+    if (const Candidate* chosen = near.chosen()) {
+      best = *chosen;
+      break;
     }
-    if (best.matched >= options_.track_min_matched) break;
+    LOG_DEBUG("step " << step.number << ", pan " << std::lround(pan * 180 / M_PI)
+                      << " deg: " << near.why);
   }
-  if (best.matched == 0) {
-    // Lost: look around as a kidnapped robot would.
+  if (!best) {
+    // Lost, or the prediction was wrong: look around as a kidnapped robot would.
     LookResult look = LookAndRelocalise(robot_, detect_, map_, options_.look);
     step.photos += look.photos;
     ++result.full_relocalisations;
@@ -136,6 +136,8 @@ bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& ste
       result.why = "lost on the way: " + look.decision.why;
       return false;
     }
+    LOG_INFO("step " << step.number
+                     << ": not sure near the prediction; looked around: " << look.decision.why);
     best = *look.decision.chosen();
     stop.sightings = look.sightings;
     stop.pans_rad = look.pans_rad;
@@ -147,9 +149,9 @@ bool RouteFollower::Relocalise(const geometry::Pose2& predicted, FollowStep& ste
       return false;
     }
   }
-  step.estimate = best.pose;
-  step.matched = best.matched;
-  stop.pose = best.pose;
+  step.estimate = best->pose;
+  step.matched = best->matched;
+  stop.pose = best->pose;
   result.photos += step.photos;
   return true;
 }
@@ -194,6 +196,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     const Eigen::Vector2d to = target - XY(pose);
     const double distance = to.norm();
     if (distance < options_.arrive_m) {
+      result.arrivals.push_back({target, static_cast<int>(result.steps.size())});
       ++w;
       continue;
     }
@@ -208,12 +211,14 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     step.predicted = pose;
     const double bearing = geometry::WrapAngle(std::atan2(to.y(), to.x()) - pose.yaw);
     const bool turn = std::abs(bearing) > options_.heading_tolerance_rad;
+    PoseGate gate{pose, options_.track_drift_m, options_.track_turn_drift_rad};
     if (turn) {
       step.motion = bearing > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
       step.seconds = std::max(options_.min_turn_s, SecondsFor(options_.look.tables.turn,
                                                               std::abs(bearing) / turn_gain_));
       const double angle = options_.look.tables.turn.AmountFor(step.seconds) * turn_gain_;
       step.predicted.yaw = geometry::WrapAngle(pose.yaw + (bearing > 0 ? angle : -angle));
+      gate.yaw_rad += options_.track_drift_fraction * angle;
     } else {
       if (planned && !replanned_here && !grid_->SegmentSafe(XY(pose), target)) {
         // Drifted off the planned leg (or the map changed): a fresh plan from here. Once per
@@ -239,6 +244,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
       const double ahead = options_.look.tables.advance.AmountFor(step.seconds) * advance_gain_;
       step.predicted.x += ahead * std::cos(pose.yaw);
       step.predicted.y += ahead * std::sin(pose.yaw);
+      gate.distance_m += options_.track_drift_fraction * ahead;
     }
     if (!Move(step.motion, step.seconds, result)) {
       failed = true;
@@ -246,7 +252,8 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     }
     replanned_here = false;
     StopView stop;
-    if (!Relocalise(step.predicted, step, result, stop)) {
+    gate.predicted = step.predicted;
+    if (!Relocalise(gate, step, result, stop)) {
       failed = true;
       break;
     }
@@ -261,6 +268,11 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
                    gain_samples_advance_);
       }
     }
+    LOG_INFO("step " << step.number << ": " << hal::MotionName(step.motion) << " "
+                     << std::lround(1000 * step.seconds) << " ms toward waypoint " << w
+                     << ": predicted " << PoseText(step.predicted) << ", re-localised "
+                     << PoseText(step.estimate) << " on " << step.matched << " markers ("
+                     << step.photos << " photos)");
     pose = step.estimate;
     step.robot_time_s = hal::ToSeconds(robot_.clock().Now());
     result.trajectory.push_back(pose);

@@ -35,10 +35,15 @@ struct FollowOptions {
   double heading_tolerance_rad = 6.0 * M_PI / 180.0;
   double min_turn_s = 0.04;  // shorter turns barely move the wheels
   bool adapt_gains = true;   // correct the tables by what the last motions measured
-  // Re-localising at a stop: the photo straight ahead scored at the pose predicted by the
-  // tables, matched within this gate; when it holds fewer than `track_min_matched` markers,
-  // more pans until it does; nothing at all, a full LookAndRelocalise.
-  double track_gate_m = 0.25;
+  // Re-localising at a stop: the photos (straight ahead first, then outwards until one decides)
+  // matched against the map among the poses near the one the tables predict: within
+  // track_drift_m plus track_drift_fraction of the advance, track_turn_drift plus
+  // track_drift_fraction of the turn. A pose farther away that fits a few wall markers as well
+  // (they all share ID 1) is not believed; two answers within the gate are ambiguous and more
+  // photos are taken. Nothing sure after every pan: a full LookAndRelocalise.
+  double track_drift_m = 0.06;
+  double track_turn_drift_rad = 10.0 * M_PI / 180.0;
+  double track_drift_fraction = 0.3;
   int track_min_matched = 2;
   int max_steps = 150;  // motions (turns and advances) per route
   // Before every advance the ultrasonic must see this much free space beyond it: the map may
@@ -70,12 +75,19 @@ struct StopView {
   std::vector<double> pans_rad;
 };
 
+// The robot believed itself at a waypoint (within arrive_m) after `steps` motions.
+struct Arrival {
+  Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();  // map frame
+  int steps = 0;                                       // 0: at the start already
+};
+
 struct FollowResult {
   bool reached = false;  // the last waypoint within arrive_m (estimated)
   std::string why;       // how it ended
   int advances = 0, turns = 0, photos = 0, replans = 0, full_relocalisations = 0;
   double robot_seconds = 0.0;  // clock spent on the route
   std::vector<FollowStep> steps;
+  std::vector<Arrival> arrivals;                     // in order, one per waypoint reached
   std::vector<geometry::Pose2> trajectory;           // estimated, at every stop
   std::vector<std::vector<Eigen::Vector2d>> routes;  // the waypoints, first and after replans
   std::vector<std::vector<Eigen::Vector2d>> paths;   // the planned paths (when planned)
@@ -106,8 +118,7 @@ class RouteFollower {
   // fits or the sensor failed.
   std::optional<double> AdvanceTheRangeAllows(double seconds, FollowResult& result);
   // Re-localises after a motion; false when the robot is lost or the HAL failed.
-  bool Relocalise(const geometry::Pose2& predicted, FollowStep& step, FollowResult& result,
-                  StopView& stop);
+  bool Relocalise(const PoseGate& gate, FollowStep& step, FollowResult& result, StopView& stop);
   bool Replan(const geometry::Pose2& from, const Eigen::Vector2d& goal, FollowResult& result,
               std::vector<Eigen::Vector2d>& waypoints);
 

@@ -14,6 +14,7 @@
 #include "core/navigate/look_around.h"
 #include "core/navigate/route_follower.h"
 #include "core/navigate/route_picture.h"
+#include "core/util/log.h"
 #include "tools/otslam/commands.h"
 
 #ifdef OTSLAM_HAVE_SIM
@@ -39,13 +40,6 @@ using navigate::Candidate;
 bool Correct(const geometry::Pose2& a, const geometry::Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y) < 0.05 &&
          std::abs(geometry::WrapAngle(a.yaw - b.yaw)) < 5.0 * M_PI / 180.0;
-}
-
-std::string PoseCm(const geometry::Pose2& p) {
-  char text[64];
-  std::snprintf(text, sizeof text, "(%.1f, %.1f) cm, %.1f deg", 100 * p.x, 100 * p.y,
-                p.yaw * 180 / M_PI);
-  return text;
 }
 
 // Where the map frame lies in the world, for evaluation only: the map's markers matched as a
@@ -163,7 +157,7 @@ int RunRelocalise(const mission::Scenario& scenario, Setup& s, const fs::path& o
     std::string found = "-";
     if (const Candidate* c = look.decision.chosen()) {
       const geometry::Pose2 world = s.world_from_map * c->pose;
-      found = PoseCm(world);
+      found = navigate::PoseText(world);
       if (Correct(world, truth)) {
         ++correct;
         verdict = "correct";
@@ -174,10 +168,11 @@ int RunRelocalise(const mission::Scenario& scenario, Setup& s, const fs::path& o
     } else {
       ++refused;
     }
-    std::printf("pose %d %s: %s (%d photos)\n", k + 1, PoseCm(truth).c_str(), verdict.c_str(),
-                look.photos);
-    md << "| " << k + 1 << " | " << PoseCm(truth) << " | " << found << " | " << look.photos << " | "
-       << look.half_turns << " | " << look.moves << " | " << verdict << " |\n";
+    std::printf("pose %d %s: %s (%d photos)\n", k + 1, navigate::PoseText(truth).c_str(),
+                verdict.c_str(), look.photos);
+    md << "| " << k + 1 << " | " << navigate::PoseText(truth) << " | " << found << " | "
+       << look.photos << " | " << look.half_turns << " | " << look.moves << " | " << verdict
+       << " |\n";
     trials.push_back({{"truth", {truth.x, truth.y, truth.yaw}},
                       {"verdict", verdict},
                       {"photos", look.photos},
@@ -241,7 +236,9 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
        << " markers; aligned with the world for evaluation only, residual " << text << ").\n\n";
   }
   md << "| advance | reached | motions | advances | turns | photos | replans | robot time (s) | "
-        "final error (cm) | collisions |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "final error (cm) | worst waypoint error (cm) | worst stop estimate error (cm) | "
+        "collisions |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream below;  // the pictures and changes, under the table
   nlohmann::json runs = nlohmann::json::array();
   std::vector<std::string> failures;
   for (size_t k = 0; k < m.compare.size(); ++k) {
@@ -252,6 +249,8 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
     grid = navigate::OccupancyGrid(s.map.layout, m.options.grid);
     navigate::ChangeDetector changes(navigate::ChangeOptions{});
     std::vector<std::string> change_log;
+    // The true pose (map frame) where the route began and at every stop, for the report only.
+    std::vector<geometry::Pose2> truth_at_stops;
     const size_t collisions_before = s.sim->ground_truth().collisions.size();
     const size_t truth_before = s.sim->ground_truth().trajectory.size();
     const navigate::LookResult look =
@@ -265,6 +264,12 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
       // Change detection at every stop: a confirmed change makes a new version of the map (the
       // saved map file is left as it was), a new layout and grid, and a new plan.
       follower.SetStopObserver([&](const navigate::StopView& stop) {
+        truth_at_stops.push_back(map_from_world * s.sim->ground_truth().pose);
+        const geometry::Pose2& there = truth_at_stops.back();
+        LOG_INFO(name << " stop " << truth_at_stops.size() - 1 << ": truth "
+                      << navigate::PoseText(there) << ", the estimate "
+                      << std::lround(100 * std::hypot(stop.pose.x - there.x, stop.pose.y - there.y))
+                      << " cm off");
         const navigate::ViewModel view{s.map.camera, s.map.mount, stop.pans_rad};
         const std::vector<navigate::MapChange> found =
             changes.Observe(stop.pose, stop.sightings, s.map.markers, s.map.layout, view,
@@ -287,6 +292,7 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
                 "\n");
         return true;
       });
+      truth_at_stops.push_back(map_from_world * s.sim->ground_truth().pose);
       result = follower.Follow(c->pose, route_map, goal_map);
     } else {
       result.why = "not relocalised, so it did not move: " + look.decision.why;
@@ -294,14 +300,34 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
     const sim::GroundTruth& truth = s.sim->ground_truth();
     const double error = (Eigen::Vector2d(truth.pose.x, truth.pose.y) - final_world_target).norm();
     const int collisions = static_cast<int>(truth.collisions.size() - collisions_before);
+    for (size_t c = collisions_before; c < truth.collisions.size(); ++c) {
+      const Eigen::Vector2d at = map_from_world * truth.collisions[c].point;
+      LOG_INFO(name << " collision at " << hal::ToSeconds(truth.collisions[c].time) << " s with "
+                    << truth.collisions[c].what << " at (" << std::lround(100 * at.x()) << ", "
+                    << std::lround(100 * at.y()) << ") cm (map)");
+    }
     const int motions = static_cast<int>(result.steps.size());
+    // How far the truth was from each waypoint where the robot believed itself there, and from
+    // the estimate at the worst stop.
+    double worst_waypoint = 0.0, worst_stop = 0.0;
+    for (const navigate::Arrival& a : result.arrivals) {
+      const geometry::Pose2& there = truth_at_stops[a.steps];
+      worst_waypoint =
+          std::max(worst_waypoint, (Eigen::Vector2d(there.x, there.y) - a.waypoint).norm());
+    }
+    for (size_t t = 0; t < std::min(truth_at_stops.size(), result.trajectory.size()); ++t) {
+      const geometry::Pose2& e = result.trajectory[t];
+      worst_stop =
+          std::max(worst_stop, std::hypot(e.x - truth_at_stops[t].x, e.y - truth_at_stops[t].y));
+    }
     std::printf("%s advance: %s; final error %.1f cm, %d motions, %.1f s, %d collisions\n", name,
                 result.why.c_str(), 100 * error, motions, result.robot_seconds, collisions);
     char row[256];
-    std::snprintf(row, sizeof row, "| %s | %s | %d | %d | %d | %d | %d | %.1f | %.1f | %d |\n",
-                  name, result.reached ? "yes" : "no", motions, result.advances, result.turns,
+    std::snprintf(row, sizeof row,
+                  "| %s | %s | %d | %d | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n", name,
+                  result.reached ? "yes" : "no", motions, result.advances, result.turns,
                   result.photos + look.photos, result.replans, result.robot_seconds, 100 * error,
-                  collisions);
+                  100 * worst_waypoint, 100 * worst_stop, collisions);
     md << row;
     // The picture: map frame, the true trajectory taken there.
     navigate::RoutePicture picture;
@@ -322,9 +348,9 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
     picture.goal = goal_map ? goal_map : std::optional<Eigen::Vector2d>(route_map.back());
     const std::string file = std::string("route-") + name + ".png";
     navigate::WriteRoutePicture(grid, picture, out / file);
-    md << "\n![" << name << "](" << file << ")\n\n";
+    below << "\n![" << name << "](" << file << ")\n\n";
     for (const std::string& change : change_log)
-      md << "- change (" << name << "): " << change << "\n";
+      below << "- change (" << name << "): " << change << "\n";
     runs.push_back({{"advance", name},
                     {"reached", result.reached},
                     {"why", result.why},
@@ -335,6 +361,9 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
                     {"replans", result.replans},
                     {"robot_seconds", result.robot_seconds},
                     {"final_error_m", error},
+                    {"waypoints_reached", result.arrivals.size()},
+                    {"worst_waypoint_error_m", worst_waypoint},
+                    {"worst_stop_error_m", worst_stop},
                     {"collisions", collisions},
                     {"relocalisation", look.log},
                     {"changes", change_log},
@@ -348,6 +377,7 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
     if (scenario.expect.no_collision && collisions > 0)
       failures.push_back(std::string(name) + ": " + std::to_string(collisions) + " collisions");
   }
+  md << below.str();
   const nlohmann::json json = {{"scenario", scenario.name}, {"runs", runs}, {"failures", failures}};
   return Finish(out, md.str(), json, failures);
 }
