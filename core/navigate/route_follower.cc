@@ -84,6 +84,7 @@ std::optional<double> RouteFollower::AdvanceTheRangeAllows(double seconds, Follo
     return std::nullopt;
   }
   if (!range->distance_m) return seconds;  // nothing within the sensor's range
+  LOG_DEBUG("ultrasonic: " << std::lround(100 * *range->distance_m) << " cm ahead");
   const explore::MotionTable& table = options_.look.tables.advance;
   const double room = (*range->distance_m - options_.range_clearance_m) / advance_gain_;
   if (table.AmountFor(seconds) <= room) return seconds;
