@@ -23,15 +23,21 @@ relocalise: {match_gate_m: 0.15, facing_gate_deg: 40, min_matched: 2, min_margin
              expect_facing_deg: 45}
 
 # The pan sweep of the thesis's future work (section 5.1): -90 ... 90 degrees in 30-degree steps.
+# Before any advance (on a route or while looking) the ultrasonic must see the advance plus
+# range_clearance_m free; no echo counts as free space only when range_readings readings agree
+# (the HC-SR04 misses an echo now and then: robots/k0073.yaml, 2 %).
 look: {sweep_pans_deg: [-90, -60, -30, 0, 30, 60, 90], sure_matched: 3, max_half_turns: 1,
-       max_moves: 3, min_move_m: 0.12, max_move_m: 0.50}
+       max_moves: 3, min_move_m: 0.12, max_move_m: 0.50, range_clearance_m: 0.10,
+       range_readings: 3}
 
 # Algorithm 1: arrived within 10 cm; the variable advance takes the longest step of the advance
-# table not beyond the remaining distance. The constant advance's 0.2 s is ours.
+# table not beyond the remaining distance. The constant advance's 0.2 s is ours. At every stop
+# the pose is re-localised among the poses near the tables' prediction only: within
+# track_drift_m plus track_drift_fraction of the advance, track_turn_drift_deg plus
+# track_drift_fraction of the turn (core/navigate/route_follower.h).
 follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tolerance_deg: 6,
          adapt_gains: true, track_drift_m: 0.06, track_turn_drift_deg: 10,
-         track_drift_fraction: 0.3, track_min_matched: 2, max_steps: 150,
-         range_clearance_m: 0.10}
+         track_drift_fraction: 0.3, track_min_matched: 2, max_steps: 150}
 
 # What the simulated robot's primitives do, measured on it (robots/k0073.yaml as fitted by
 # `otslam fit-motion`, nominal battery, open floor, 100 runs per duration from rest, left turns:

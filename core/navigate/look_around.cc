@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/navigate/route_follower.h"
+#include "core/util/log.h"
 
 namespace otslam::navigate {
 
@@ -18,11 +19,11 @@ LookOptions DefaultLookOptions() {
 bool LookOptions::IsValid(std::string* error) const {
   if (sweep_pans_rad.empty() || sure_matched < 1 || max_half_turns < 0 || !(turn_drift_m > 0.0) ||
       max_moves < 0 || !(max_move_m >= min_move_m) || !(min_move_m > 0.0) ||
-      !(move_drift_m > 0.0)) {
+      !(move_drift_m > 0.0) || !(range_clearance_m >= 0.0) || range_readings < 1) {
     *error =
         "look: at least one sweep pan, sure_matched at least 1, max_half_turns not negative, "
-        "turn_drift_m positive, max_moves not "
-        "negative, 0 < min_move_m <= max_move_m, move_drift_m positive";
+        "turn_drift_m positive, max_moves not negative, 0 < min_move_m <= max_move_m, "
+        "move_drift_m positive, range_clearance_m not negative, range_readings at least 1";
     return false;
   }
   return relocalise.IsValid(error) && grid.IsValid(error) && tables.advance.IsValid(error) &&
@@ -41,6 +42,41 @@ hal::Result<std::vector<SeenMarker>> PhotographAt(hal::Robot& robot, const Detec
   hal::Result<hal::Photo> photo = robot.camera().Capture();
   if (!photo.ok()) return photo.status();
   return SeenInPhoto(detect(photo.value().image), mount, pan, photo.value().number);
+}
+
+AdvanceCheck CheckAdvance(hal::Robot& robot, const LookOptions& options, double seconds,
+                          double gain) {
+  AdvanceCheck check;
+  for (int k = 0; k < options.range_readings && !check.range_m; ++k) {
+    const hal::Result<hal::RangeReading> range = robot.range().Measure();
+    if (!range.ok()) {
+      check.status = range.status();
+      check.why = "the ultrasonic failed: " + range.status().ToString();
+      return check;
+    }
+    check.range_m = range->distance_m;
+  }
+  if (!check.range_m) {  // nothing within the sensor's range
+    check.seconds = seconds;
+    return check;
+  }
+  LOG_DEBUG("ultrasonic: " << std::lround(100 * *check.range_m) << " cm ahead");
+  const explore::MotionTable& table = options.tables.advance;
+  const double room = (*check.range_m - options.range_clearance_m) / gain;
+  if (table.AmountFor(seconds) <= room) {
+    check.seconds = seconds;
+  } else if (const double shorter = table.LongestStepWithin(room);
+             table.AmountFor(shorter) <= room) {
+    check.seconds = shorter;
+  } else {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the ultrasonic sees an obstacle %.0f cm ahead, too close for the shortest "
+                  "advance",
+                  100 * *check.range_m);
+    check.why = text;
+  }
+  return check;
 }
 
 namespace {
@@ -159,11 +195,19 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
             robot.drive().Run(heading > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight,
                               hal::Seconds(SecondsFor(options.tables.turn, std::abs(heading))));
       }
-      const double advance_s = options.tables.advance.LongestStepWithin(run * 0.8);
+      AdvanceCheck check;
       if (result.status.ok())
-        result.status = robot.drive().Run(hal::Motion::kForward, hal::Seconds(advance_s));
+        check =
+            CheckAdvance(robot, options, options.tables.advance.LongestStepWithin(run * 0.8), 1.0);
+      if (result.status.ok()) result.status = check.status;
+      if (result.status.ok() && !check.seconds) {
+        result.log.push_back("still ambiguous, and no move: " + check.why);
+        break;
+      }
+      if (result.status.ok())
+        result.status = robot.drive().Run(hal::Motion::kForward, hal::Seconds(*check.seconds));
       ++result.moves;
-      const double advanced = options.tables.advance.AmountFor(advance_s);
+      const double advanced = options.tables.advance.AmountFor(check.seconds.value_or(0.0));
       char text[160];
       std::snprintf(text, sizeof text,
                     "still ambiguous: turn %.0f deg and advance %.0f cm, a move safe from all %zu "

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,12 @@ struct LookOptions {
   GridOptions grid;
   MotionTables tables;
   RelocaliseOptions relocalise;
+  // Before every advance (on a route or while looking) the ultrasonic must see the advance plus
+  // this much free: the map may lack an obstacle or the pose be off. An ultrasonic misses an
+  // echo now and then (a slanted or soft face), so no echo is believed free space only when
+  // `range_readings` readings in a row agree.
+  double range_clearance_m = 0.10;
+  int range_readings = 3;
   bool IsValid(std::string* error) const;
 };
 LookOptions DefaultLookOptions();
@@ -78,6 +85,17 @@ struct LookResult {
 // Precondition: options.IsValid(). Leaves the camera panned straight ahead.
 LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const MapView& map,
                              const LookOptions& options);
+
+// What the ultrasonic allows of an advance of `seconds` (the advance table times `gain`): all of
+// it, the longest shorter step that keeps range_clearance_m, or nothing (`why` says so).
+struct AdvanceCheck {
+  std::optional<double> seconds;
+  std::optional<double> range_m;           // the nearest echo; none: nothing within range
+  hal::Status status = hal::Status::Ok();  // the sensor failed: no advance
+  std::string why;
+};
+AdvanceCheck CheckAdvance(hal::Robot& robot, const LookOptions& options, double seconds,
+                          double gain);
 
 // One photo at `pan_rad` (the servo moved first), its detections in the robot's frame.
 hal::Result<std::vector<SeenMarker>> PhotographAt(hal::Robot& robot, const Detector& detect,

@@ -75,7 +75,8 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
   }
   if (auto f = config.Optional("look")) {
     f->ExpectOnlyKeys({"sweep_pans_deg", "sure_matched", "max_half_turns", "turn_drift_m",
-                       "max_moves", "min_move_m", "max_move_m", "move_drift_m"});
+                       "max_moves", "min_move_m", "max_move_m", "move_drift_m", "range_clearance_m",
+                       "range_readings"});
     LookOptions& l = fo.look;
     if (auto pans = f->Optional("sweep_pans_deg")) {
       l.sweep_pans_rad.clear();
@@ -89,12 +90,13 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     l.min_move_m = f->PositiveNumberOr("min_move_m", l.min_move_m);
     l.max_move_m = f->PositiveNumberOr("max_move_m", l.max_move_m);
     l.move_drift_m = f->PositiveNumberOr("move_drift_m", l.move_drift_m);
+    if (auto c = f->Optional("range_clearance_m")) l.range_clearance_m = c->Number(0.0, 1.0);
+    l.range_readings = f->IntegerOr("range_readings", l.range_readings);
   }
   if (auto f = config.Optional("follow")) {
     f->ExpectOnlyKeys({"advance", "constant_advance_s", "arrive_m", "heading_tolerance_deg",
                        "min_turn_s", "adapt_gains", "track_drift_m", "track_turn_drift_deg",
-                       "track_drift_fraction", "track_min_matched", "max_steps",
-                       "range_clearance_m"});
+                       "track_drift_fraction", "track_min_matched", "max_steps"});
     if (auto a = f->Optional("advance"))
       fo.advance = a->Choice({"constant", "variable"}) == "constant" ? AdvanceMode::kConstant
                                                                      : AdvanceMode::kVariable;
@@ -108,7 +110,6 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     if (auto d = f->Optional("track_drift_fraction")) fo.track_drift_fraction = d->Number(0.0, 1.0);
     fo.track_min_matched = f->IntegerOr("track_min_matched", fo.track_min_matched);
     fo.max_steps = f->IntegerOr("max_steps", fo.max_steps);
-    if (auto c = f->Optional("range_clearance_m")) fo.range_clearance_m = c->Number(0.0, 1.0);
   }
   if (auto f = config.Optional("tables")) {
     f->ExpectOnlyKeys({"advance_m", "turn_deg"});

@@ -16,12 +16,11 @@ const char* AdvanceModeName(AdvanceMode mode) {
 bool FollowOptions::IsValid(std::string* error) const {
   if (!(constant_advance_s > 0.0) || !(arrive_m > 0.0) || !(heading_tolerance_rad > 0.0) ||
       !(min_turn_s > 0.0) || !(track_drift_m > 0.0) || !(track_turn_drift_rad > 0.0) ||
-      !(track_drift_fraction >= 0.0) || track_min_matched < 1 || max_steps < 1 ||
-      !(range_clearance_m >= 0.0)) {
+      !(track_drift_fraction >= 0.0) || track_min_matched < 1 || max_steps < 1) {
     *error =
         "follow: constant_advance_s, arrive_m, heading_tolerance, min_turn_s, track_drift and "
-        "track_turn_drift positive; track_drift_fraction and range_clearance_m not negative; "
-        "track_min_matched and max_steps at least 1";
+        "track_turn_drift positive; track_drift_fraction not negative; track_min_matched and "
+        "max_steps at least 1";
     return false;
   }
   return plan.IsValid(error) && look.IsValid(error);
@@ -75,28 +74,6 @@ bool RouteFollower::Move(hal::Motion motion, double seconds, FollowResult& resul
   }
   (motion == hal::Motion::kForward ? result.advances : result.turns) += 1;
   return true;
-}
-
-std::optional<double> RouteFollower::AdvanceTheRangeAllows(double seconds, FollowResult& result) {
-  const hal::Result<hal::RangeReading> range = robot_.range().Measure();
-  if (!range.ok()) {
-    result.why = "the ultrasonic failed: " + range.status().ToString();
-    return std::nullopt;
-  }
-  if (!range->distance_m) return seconds;  // nothing within the sensor's range
-  LOG_DEBUG("ultrasonic: " << std::lround(100 * *range->distance_m) << " cm ahead");
-  const explore::MotionTable& table = options_.look.tables.advance;
-  const double room = (*range->distance_m - options_.range_clearance_m) / advance_gain_;
-  if (table.AmountFor(seconds) <= room) return seconds;
-  const double shorter = table.LongestStepWithin(room);
-  if (table.AmountFor(shorter) <= room) return shorter;
-  char text[160];
-  std::snprintf(text, sizeof text,
-                "stopped: the ultrasonic sees an obstacle %.0f cm ahead, too close for the "
-                "shortest advance",
-                100 * *range->distance_m);
-  result.why = text;
-  return std::nullopt;
 }
 
 bool RouteFollower::Relocalise(const PoseGate& gate, FollowStep& step, FollowResult& result,
@@ -232,16 +209,18 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
         continue;
       }
       step.motion = hal::Motion::kForward;
-      const std::optional<double> seconds = AdvanceTheRangeAllows(
+      const AdvanceCheck check = CheckAdvance(
+          robot_, options_.look,
           options_.advance == AdvanceMode::kVariable
               ? options_.look.tables.advance.LongestStepWithin(distance / advance_gain_)
               : options_.constant_advance_s,
-          result);
-      if (!seconds) {
+          advance_gain_);
+      if (!check.seconds) {
+        result.why = check.status.ok() ? "stopped: " + check.why : check.why;
         failed = true;
         break;
       }
-      step.seconds = *seconds;
+      step.seconds = *check.seconds;
       const double ahead = options_.look.tables.advance.AmountFor(step.seconds) * advance_gain_;
       step.predicted.x += ahead * std::cos(pose.yaw);
       step.predicted.y += ahead * std::sin(pose.yaw);

@@ -46,10 +46,6 @@ struct FollowOptions {
   double track_drift_fraction = 0.3;
   int track_min_matched = 2;
   int max_steps = 150;  // motions (turns and advances) per route
-  // Before every advance the ultrasonic must see this much free space beyond it: the map may
-  // lack an obstacle or the pose be off. A shorter advance is taken when one fits, else the
-  // route ends there, stopped.
-  double range_clearance_m = 0.10;
   PlanOptions plan;
   LookOptions look = DefaultLookOptions();  // also the motion tables (look.tables)
   bool IsValid(std::string* error) const;
@@ -114,9 +110,6 @@ class RouteFollower {
 
  private:
   bool Move(hal::Motion motion, double seconds, FollowResult& result);
-  // The advance shortened to what the ultrasonic allows; nothing (and result.why) when none
-  // fits or the sensor failed.
-  std::optional<double> AdvanceTheRangeAllows(double seconds, FollowResult& result);
   // Re-localises after a motion; false when the robot is lost or the HAL failed.
   bool Relocalise(const PoseGate& gate, FollowStep& step, FollowResult& result, StopView& stop);
   bool Replan(const geometry::Pose2& from, const Eigen::Vector2d& goal, FollowResult& result,

@@ -8,3 +8,12 @@ otslam_test(navigate_motion_tables_test SOURCES motion_tables_test.cc LINK otsla
             LABELS heavy)
 otslam_test(navigate_route_follower_test SOURCES route_follower_test.cc LINK otslam_sim
             LABELS heavy)
+
+# The navigate and relocalise scenarios through the program, at their own seeds (a minute or two
+# in a debug build). Runs the program itself, so not under a cross-build emulator.
+if(NOT CMAKE_CROSSCOMPILING)
+  otslam_test(navigate_scenarios_test SOURCES navigate_scenarios_test.cc LINK otslam_core
+              LABELS scenario TIMEOUT 900)
+  target_compile_definitions(navigate_scenarios_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
+  add_dependencies(navigate_scenarios_test otslam)
+endif()
