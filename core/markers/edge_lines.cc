@@ -96,6 +96,14 @@ const UndistortionGrid& CachedUndistortionGrid(const camera::CameraModel& camera
 
 namespace {
 
+// Whether the profile from centre - reach to centre + reach lies where bilinear samples exist.
+bool ProfileInside(const cv::Mat& grey, const Eigen::Vector2d& centre,
+                   const Eigen::Vector2d& reach) {
+  const Eigen::Vector2d lo = centre - reach, hi = centre + reach;
+  return std::min({lo.x(), hi.x(), lo.y(), hi.y()}) >= 0.0 &&
+         std::max(lo.x(), hi.x()) <= grey.cols - 1.0 && std::max(lo.y(), hi.y()) <= grey.rows - 1.0;
+}
+
 // Where a step from dark to light lies along the profile through `centre` in direction
 // `to_light`, from the area between the profile and its light level over +-half_px: for a step
 // at c, the integral of (light - I) / (light - dark) over [-h, h] is c + h whatever the blur.
@@ -149,11 +157,7 @@ void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::
   double profile[2 * kMaxHalf + 1];
   for (int s = 0; s < samples; ++s) {
     const Eigen::Vector2d base = a + dir * (margin_a_px + span * (s + 0.5) / samples);
-    const Eigen::Vector2d lo = base - reach * to_light, hi = base + reach * to_light;
-    if (std::min({lo.x(), hi.x(), lo.y(), hi.y()}) < 0.0 ||
-        std::max(lo.x(), hi.x()) > grey.cols - 1.0 || std::max(lo.y(), hi.y()) > grey.rows - 1.0) {
-      continue;
-    }
+    if (!ProfileInside(grey, base, reach * to_light)) continue;
     for (int k = 0; k < count; ++k) {
       const Eigen::Vector2d p = base + ((k - half) * kStep) * to_light;
       profile[k] = Sample(grey, p.x(), p.y());
@@ -180,16 +184,12 @@ void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::
     double offset = (j + (mid - profile[j]) / (profile[j + 1] - profile[j]) - half) * kStep;
     if (area_half_px > 0.0) {
       const Eigen::Vector2d at = base + offset * to_light;
-      const Eigen::Vector2d reach_area = (area_half_px + 0.5) * to_light;
-      const bool inside =
-          std::min(at.x() - std::abs(reach_area.x()), at.y() - std::abs(reach_area.y())) >= 0.0 &&
-          at.x() + std::abs(reach_area.x()) <= grey.cols - 1.0 &&
-          at.y() + std::abs(reach_area.y()) <= grey.rows - 1.0;
       // Where the window leaves the image or the ends are not the step's two levels (another
       // edge in the window), the crossing stands.
       const std::optional<double> step =
-          inside ? StepByArea(grey, at, to_light, area_half_px, 0.5 * (light - dark))
-                 : std::nullopt;
+          ProfileInside(grey, at, (area_half_px + 0.5) * to_light)
+              ? StepByArea(grey, at, to_light, area_half_px, 0.5 * (light - dark))
+              : std::nullopt;
       if (step && std::abs(*step) <= 0.5) offset += *step;
     }
     points.push_back({grid.Lookup(base + offset * to_light), light - dark});
