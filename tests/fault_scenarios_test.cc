@@ -68,10 +68,13 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
 // Disabled: faults the exploration does not cope with yet, kept so that
 // `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
 // (docs/reliability.md; seeds 1-3, all complete with no collision):
-// dropped-photos: retaken, but the map is outside the bars on seeds 1 and 3 (seed 1: 3.1 cm
-//   RMS, 6.4 cm largest, extent 4.7 % off; thesis-test1 without the fault fails seed 1 too);
-// slow-left-side: map 13.8 / 7.3 / 2.5 cm RMS against the 2 cm bar;
-// servo-jitter: the joint BA estimates each pan, map 3.3-4.5 cm RMS, extent 3.7-4.4 % off.
+// dropped-photos: retaken; on main of 13 Dec evening the release build meets it on seeds 1-3,
+//   but the ASan build takes another course on seed 1 and misses it (before the detector's
+//   area edges: outside the bars on seeds 1 and 3);
+// slow-left-side: met on seed 3 only (seed 1: 10.9 cm RMS, extent 8.9 % off; seed 2: extent
+//   4.4 % off);
+// servo-jitter: the joint BA estimates each pan; met on seeds 1 and 3, seed 2 3.3 cm RMS and
+//   extent 4.5 % off.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
                          ::testing::Values("dropped-photos", "slow-left-side", "servo-jitter"),
                          TestName);
