@@ -12,6 +12,7 @@
 // benchmark's frames (drawn with each detector's bitmaps: the peers' frames exercise the reject
 // paths) and on any PNG photos named after the options, so that a speed-up of the detector can
 // be checked to change no output bit (diff the files written before and after it).
+// --ours-only leaves the peers out (for profiling ours; the README's figures are of a full run).
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
@@ -206,7 +207,7 @@ int main(int argc, char** argv) {
   int frames = 200;
   int repeat = 3;
   uint32_t seed = 1;
-  bool quality = false;
+  bool quality = false, ours_only = false;
   std::string dump, detections_file;
   std::vector<std::string> photos;
   for (int i = 1; i < argc; ++i) {
@@ -223,8 +224,16 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (has_value && !std::strcmp(argv[i], "--seed")) {
       seed = static_cast<uint32_t>(std::atoi(argv[++i]));
-    } else {
+    } else if (!std::strcmp(argv[i], "--ours-only")) {
+      ours_only = true;
+    } else if (argv[i][0] != '-') {
       photos.push_back(argv[i]);
+    } else {
+      std::fprintf(stderr,
+                   "detector_bench: unknown option %s (expected --quality, --frames N, --dump DIR, "
+                   "--detections FILE, --repeat N, --seed N, --ours-only or PNG photos)\n",
+                   argv[i]);
+      return 2;
     }
   }
   cv::setNumThreads(1);
@@ -319,9 +328,11 @@ int main(int argc, char** argv) {
 
   std::vector<Peer> peers;
   peers.push_back(std::move(ours));
-  peers.push_back(apriltag_peer(1.0f));
-  peers.push_back(apriltag_peer(2.0f));
-  peers.push_back(std::move(aruco));
+  if (!ours_only) {
+    peers.push_back(apriltag_peer(1.0f));
+    peers.push_back(apriltag_peer(2.0f));
+    peers.push_back(std::move(aruco));
+  }
 
   std::string detections;           // with --detections
   test_support::LayoutRange range;  // sides 33-103 px, tilt up to 55 degrees

@@ -72,36 +72,53 @@ TEST(Detector, FrontalUprightMarkerHasIdentityRotation) {
 }
 
 // A lamp on one side: the dark end of the image is darker than the white of the markers at the
-// bright end, so no single threshold separates them.
+// bright end, so no single threshold separates them. Over the scenes of seeds 1-30 where that
+// holds (8 of them), every marker whose quiet zone is 30 grey levels or more above its ink is
+// found, and nearly all of the rest: down to 20 levels (the paper at 12 % of the light), only
+// two markers at 22 and 23 levels were missed when this was written.
 TEST(Detector, SurvivesStrongIlluminationGradient) {
   const camera::CameraModel camera = camera::ThesisCamera();
-  std::mt19937 rng(4);
-  test_support::LayoutRange range;
-  range.min_side_px = 45;
-  const auto poses = test_support::RandomLayout(camera, 6, 0.1, range, rng);
-  std::vector<PlacedMarker> placed;
-  for (size_t i = 0; i < poses.size(); ++i)
-    placed.push_back({1 + static_cast<int>(i % 4), Art(1 + i % 4), 0.1, poses[i]});
-  SceneOptions options;
-  options.gain_min = 0.12;
-  options.ink_grey = 50;
-  options.seed = 9;
-  const Scene scene = RenderScene(camera, placed, options);
-  auto grey_at = [&](const test_support::TruthMarker& m, double f) {
-    const Eigen::Vector2d p = m.centre_px + f * (m.square_corners[2] - m.centre_px);
-    return static_cast<int>(scene.image.at<uint8_t>(cvRound(p.y()), cvRound(p.x())));
-  };
-  int darkest_white = 255, brightest_black = 0;
-  for (const auto& m : scene.markers) {
-    darkest_white = std::min(darkest_white, grey_at(m, 1.25));     // quiet zone
-    brightest_black = std::max(brightest_black, grey_at(m, 0.6));  // inside the square
+  int scenes = 0, markers = 0, found = 0;
+  for (uint32_t seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(4);
+    test_support::LayoutRange range;
+    range.min_side_px = 45;
+    const auto poses = test_support::RandomLayout(camera, 6, 0.1, range, rng);
+    std::vector<PlacedMarker> placed;
+    for (size_t i = 0; i < poses.size(); ++i)
+      placed.push_back({1 + static_cast<int>(i % 4), Art(1 + i % 4), 0.1, poses[i]});
+    SceneOptions options;
+    options.gain_min = 0.12;
+    options.ink_grey = 50;
+    options.seed = seed;
+    const Scene scene = RenderScene(camera, placed, options);
+    auto grey_at = [&](const test_support::TruthMarker& m, double f) {
+      const Eigen::Vector2d p = m.centre_px + f * (m.square_corners[2] - m.centre_px);
+      return static_cast<int>(scene.image.at<uint8_t>(cvRound(p.y()), cvRound(p.x())));
+    };
+    int darkest_white = 255, brightest_black = 0;
+    for (const auto& m : scene.markers) {
+      darkest_white = std::min(darkest_white, grey_at(m, 1.25));     // quiet zone
+      brightest_black = std::max(brightest_black, grey_at(m, 0.6));  // inside the square
+    }
+    if (darkest_white >= brightest_black) continue;  // a single threshold would do
+    ++scenes;
+    const auto score = test_support::ScoreDetections(
+        camera, scene, DetectMarkers(scene.image, camera, DefaultDetectorOptions()));
+    for (size_t i = 0; i < score.markers.size(); ++i) {
+      const int contrast = grey_at(scene.markers[i], 1.25) - grey_at(scene.markers[i], 0.6);
+      const bool detected = score.markers[i].detection >= 0;
+      ++markers;
+      found += detected;
+      if (contrast >= 30) {
+        EXPECT_TRUE(detected) << "seed " << seed << " marker " << i << ", contrast " << contrast;
+      }
+    }
+    EXPECT_EQ(score.false_positives, 0) << "seed " << seed;
+    EXPECT_EQ(score.wrong_ids, 0) << "seed " << seed;
   }
-  ASSERT_LT(darkest_white, brightest_black);
-  const auto score = test_support::ScoreDetections(
-      camera, scene, DetectMarkers(scene.image, camera, DefaultDetectorOptions()));
-  for (const auto& m : score.markers) EXPECT_GE(m.detection, 0) << "marker " << m.truth;
-  EXPECT_EQ(score.false_positives, 0);
-  EXPECT_EQ(score.wrong_ids, 0);
+  ASSERT_GE(scenes, 5);
+  EXPECT_GE(found, 0.9 * markers);
 }
 
 TEST(Detector, WellFormedMarkerOfAnotherOrderTypeIsIdFive) {

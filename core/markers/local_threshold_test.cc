@@ -61,7 +61,10 @@ cv::Mat MorphologyThresholdDark(const cv::Mat& grey, const LocalThresholdOptions
 cv::Mat TestImage(int cols, int rows, std::mt19937& rng) {
   std::uniform_int_distribution<int> grey(0, 255), x(0, cols - 1), y(0, rows - 1), size(1, 40);
   cv::Mat image(rows, cols, CV_8UC1);
-  cv::randu(image, grey(rng) / 2, 128 + grey(rng) / 2);
+  const int low = grey(rng) / 2;
+  const int high = 128 + grey(rng) / 2;
+  cv::RNG noise_rng(rng());  // not cv::randu's global generator: each image from its seed
+  noise_rng.fill(image, cv::RNG::UNIFORM, low, high);
   for (int k = 0; k < 12; ++k) {
     const cv::Point at(x(rng), y(rng));
     if (k % 2) {

@@ -55,10 +55,13 @@ cv::Mat RenderBackground(cv::Size size, int clutter, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   cv::Mat base(size, CV_32F, cv::Scalar(110 + 80 * unit(rng)));
   cv::Mat coarse(6, 8, CV_32F), fine(size.height / 4, size.width / 4, CV_32F), up;
-  cv::randu(coarse, -35.0, 35.0);
+  // OpenCV's fills from a generator of the scene's own (cv::randu and cv::randn draw from a
+  // global one, so that a scene would depend on every scene drawn before it in the process).
+  cv::RNG texture_rng(rng());
+  texture_rng.fill(coarse, cv::RNG::UNIFORM, -35.0, 35.0);
   cv::resize(coarse, up, size, 0, 0, cv::INTER_CUBIC);
   base += up;
-  cv::randn(fine, 0.0, 12.0);
+  texture_rng.fill(fine, cv::RNG::NORMAL, 0.0, 12.0);
   cv::resize(fine, up, size, 0, 0, cv::INTER_LINEAR);
   base += up;
   cv::Mat out;
@@ -207,7 +210,8 @@ cv::Mat LightAndSense(const cv::Mat& scene, const SceneOptions& options, std::mt
   lit = lit.mul(GainField(scene.size(), options.gain_min, rng));
   if (options.blur_sigma_px > 0.0) cv::GaussianBlur(lit, lit, cv::Size(), options.blur_sigma_px);
   cv::Mat noise(scene.size(), CV_32F);
-  cv::randn(noise, 0.0, options.noise_sigma);
+  cv::RNG noise_rng(rng());
+  noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, options.noise_sigma);
   lit += noise;
   cv::Mat out;
   lit.convertTo(out, CV_8U);
