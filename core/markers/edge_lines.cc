@@ -254,8 +254,8 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   // (half a pixel between profiles measured the same corners no better, at a sixth more time).
   thread_local std::vector<EdgePoint> points_buffer;  // kept between calls
   std::vector<EdgePoint>& points = points_buffer;
-  SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px, 1.0,
-             options.min_gradient, 0.0, &points);
+  SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px,
+             options.coarse_spacing_px, options.min_gradient, 0.0, &points);
   const std::optional<EdgeLine> coarse = RobustLine(points, px_per_unit, 2.0 * options.max_rms_px);
   if (!coarse) return std::nullopt;
   const Eigen::Vector2d a2 = ProjectOntoLine(grid, *coarse, a);

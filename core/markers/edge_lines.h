@@ -41,7 +41,10 @@ struct EdgeLine {
 };
 
 struct EdgeFitOptions {
-  double search_px = 2.5;         // half-length of the first profiles across the coarse edge
+  double search_px = 2.5;  // half-length of the first profiles across the coarse edge
+  // Pixels between the first profiles: they only place the second ones, for which the line they
+  // give need not be better than a few tenths of a pixel.
+  double coarse_spacing_px = 2.0;
   double refine_search_px = 1.5;  // half-length of the second profiles across the fitted line
   double min_gradient = 8;  // grey levels per pixel at the steepest rise for a profile to count
   double max_rms_px = 0.5;  // RMS of the edge points about the line above which it is not straight
