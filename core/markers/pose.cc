@@ -59,21 +59,30 @@ std::optional<Eigen::Matrix3d> EstimateHomography(const std::vector<Eigen::Vecto
   const auto tp = NormalisingTransform(plane);
   const auto ti = NormalisingTransform(image);
   if (!tp || !ti) return std::nullopt;
-  Eigen::Matrix<double, 9, 9> ata = Eigen::Matrix<double, 9, 9>::Zero();
+  // With both point sets normalised, their centroids correspond and h33 is far from 0, so h33 = 1
+  // leaves an 8x8 linear least-squares problem: exact for four points, the algebraic fit for
+  // more (the pose refines it by reprojection anyway). Cheaper than the 9x9 null space.
+  Eigen::Matrix<double, 8, 8> ata = Eigen::Matrix<double, 8, 8>::Zero();
+  Eigen::Matrix<double, 8, 1> atb = Eigen::Matrix<double, 8, 1>::Zero();
   for (size_t k = 0; k < plane.size(); ++k) {
     const Eigen::Vector3d x = *tp * plane[k].homogeneous();
     const Eigen::Vector3d u = *ti * image[k].homogeneous();
-    Eigen::Matrix<double, 9, 1> row1, row2;
-    row1 << -x.x(), -x.y(), -1.0, 0.0, 0.0, 0.0, u.x() * x.x(), u.x() * x.y(), u.x();
-    row2 << 0.0, 0.0, 0.0, -x.x(), -x.y(), -1.0, u.y() * x.x(), u.y() * x.y(), u.y();
-    ata += row1 * row1.transpose() + row2 * row2.transpose();
+    Eigen::Matrix<double, 8, 1> row1, row2;
+    row1 << x.x(), x.y(), 1.0, 0.0, 0.0, 0.0, -u.x() * x.x(), -u.x() * x.y();
+    row2 << 0.0, 0.0, 0.0, x.x(), x.y(), 1.0, -u.y() * x.x(), -u.y() * x.y();
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row1);
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row2);
+    atb += u.x() * row1 + u.y() * row2;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(ata);
-  // Degenerate: a second null direction (eigenvalues ascend).
-  if (eig.eigenvalues()(1) <= 1e-12 * eig.eigenvalues()(8)) return std::nullopt;
-  const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
+  const Eigen::LDLT<Eigen::Matrix<double, 8, 8>, Eigen::Lower> ldlt(ata);
+  // Degenerate (collinear points, fewer than four distinct): a pivot vanishes.
+  const Eigen::VectorXd pivots = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-10 * pivots.maxCoeff())) {
+    return std::nullopt;
+  }
+  const Eigen::Matrix<double, 8, 1> h = ldlt.solve(atb);
   Eigen::Matrix3d hn;
-  hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
+  hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), 1.0;
   Eigen::Matrix3d out = ti->inverse() * hn * *tp;
   return out / out.norm();
 }
@@ -127,37 +136,36 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
                              const camera::CameraModel& camera, int max_iterations) {
   Eigen::Matrix3d r = initial.linear();
   Eigen::Vector3d t = initial.translation();
-  Eigen::VectorXd residual, plus, minus, candidate;
+  Eigen::VectorXd residual, plus, candidate;
   if (!Residuals(points, r, t, camera, &residual)) return initial;
   double cost = residual.squaredNorm();
   double lambda = 1e-3;
   const int m = static_cast<int>(residual.size());
   Eigen::MatrixXd jacobian(m, 6);
-  // Left perturbation: R <- exp(w) R, t <- t + dt. Central differences, steps well above
-  // rounding and well below the curvature scale (radians; metres relative to the distance).
+  // Left perturbation: R <- exp(w) R, t <- t + dt. Forward differences, steps well above
+  // rounding and well below the curvature scale (radians; metres relative to the distance): their
+  // error, about step times curvature, is a millionth of the derivative, which changes where LM
+  // converges by far less than the points' noise (central differences cost twice as much).
   const double step_w = 1e-6, step_t = 1e-6 * std::max(t.norm(), 1e-3);
-  // The small rotations about each axis, both signs (the same in every iteration).
-  Eigen::Matrix3d turn[3][2];
+  // The small rotation about each axis (the same in every iteration).
+  Eigen::Matrix3d turn[3];
   for (int k = 0; k < 3; ++k) {
-    for (int s = 0; s < 2; ++s) {
-      turn[k][s] = Eigen::AngleAxisd((s == 0 ? 1.0 : -1.0) * step_w, Eigen::Vector3d::Unit(k))
-                       .toRotationMatrix();
-    }
+    turn[k] = Eigen::AngleAxisd(step_w, Eigen::Vector3d::Unit(k)).toRotationMatrix();
   }
-  auto perturbed = [&](int k, double sign, Eigen::VectorXd* out) {
+  auto perturbed = [&](int k, Eigen::VectorXd* out) {
     Eigen::Matrix3d rk = r;
     Eigen::Vector3d tk = t;
     if (k < 3) {
-      rk = turn[k][sign > 0.0 ? 0 : 1] * r;
+      rk = turn[k] * r;
     } else {
-      tk[k - 3] += sign * step_t;
+      tk[k - 3] += step_t;
     }
     return Residuals(points, rk, tk, camera, out);
   };
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     for (int k = 0; k < 6; ++k) {
-      if (!perturbed(k, 1.0, &plus) || !perturbed(k, -1.0, &minus)) return initial;
-      jacobian.col(k) = (plus - minus) / (2.0 * (k < 3 ? step_w : step_t));
+      if (!perturbed(k, &plus)) return initial;
+      jacobian.col(k) = (plus - residual) / (k < 3 ? step_w : step_t);
     }
     const Eigen::Matrix<double, 6, 6> jtj = jacobian.transpose() * jacobian;
     const Eigen::Matrix<double, 6, 1> jtr = jacobian.transpose() * residual;
