@@ -43,9 +43,24 @@ struct Spread {
   }
 };
 
+// The median, 95th percentile and largest of many values (the estimate's error at every stop of
+// every seed: what an arrival radius must leave room for).
+std::string Quantiles(std::vector<double> values) {
+  if (values.empty()) return "-";
+  std::sort(values.begin(), values.end());
+  const auto at = [&](double q) {
+    return values[static_cast<size_t>(std::lround(q * (values.size() - 1)))];
+  };
+  char text[128];
+  std::snprintf(text, sizeof text, "%zu: median %.1f, 95th percentile %.1f, largest %.1f",
+                values.size(), at(0.5), at(0.95), values.back());
+  return text;
+}
+
 struct Mode {
   int runs = 0, reached = 0, waypoints_ok = 0, collisions = 0;
   Spread motions, seconds, error_cm, worst_waypoint_cm;
+  std::vector<double> stop_error_cm, arrival_error_cm, arrival_distance_cm;
 };
 
 }  // namespace
@@ -92,6 +107,12 @@ int main(int argc, char** argv) {
       m.seconds.values.push_back(run["robot_seconds"].get<double>());
       m.error_cm.values.push_back(100 * run["final_error_m"].get<double>());
       m.worst_waypoint_cm.values.push_back(100 * run["worst_waypoint_error_m"].get<double>());
+      for (const nlohmann::json& e : run["stop_errors_m"])
+        m.stop_error_cm.push_back(100 * e.get<double>());
+      for (const nlohmann::json& a : run["arrivals"]) {
+        m.arrival_error_cm.push_back(100 * a["estimate_error_m"].get<double>());
+        m.arrival_distance_cm.push_back(100 * a["true_distance_m"].get<double>());
+      }
       if (!failed) motions_of[name] = run["motions"].get<int>();
     }
     if (motions_of.count("variable") && motions_of.count("constant")) {
@@ -112,6 +133,15 @@ int main(int argc, char** argv) {
                 m.runs, m.waypoints_ok, m.runs, m.motions.Text("%.1f").c_str(),
                 m.seconds.Text("%.1f").c_str(), m.error_cm.Text("%.1f").c_str(),
                 m.worst_waypoint_cm.Text("%.1f").c_str(), m.collisions);
+  }
+  std::printf("\nthe estimate's error against the truth (cm):\n\n");
+  for (const std::string& name : order) {
+    const Mode& m = modes[name];
+    std::printf("- %s: at every stop, %s\n", name.c_str(), Quantiles(m.stop_error_cm).c_str());
+    std::printf("- %s: at the stops believed at a waypoint, %s\n", name.c_str(),
+                Quantiles(m.arrival_error_cm).c_str());
+    std::printf("- %s: the true distance to the waypoint there, %s\n", name.c_str(),
+                Quantiles(m.arrival_distance_cm).c_str());
   }
   std::printf(
       "\nthe variable advance took fewer motions than the constant one on %d of %d seeds "

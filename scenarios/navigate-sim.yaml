@@ -31,13 +31,19 @@ look: {sweep_pans_deg: [-90, -60, -30, 0, 30, 60, 90], sure_matched: 3, max_half
        range_readings: 3}
 
 # Algorithm 1: arrived within 10 cm; the variable advance takes the longest step of the advance
-# table not beyond the remaining distance. The constant advance's 0.2 s is ours. At every stop
-# the pose is re-localised among the poses near the tables' prediction only: within
-# track_drift_m plus track_drift_fraction of the advance, track_turn_drift_deg plus
-# track_drift_fraction of the turn (core/navigate/route_follower.h).
-follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, heading_tolerance_deg: 6,
-         adapt_gains: true, track_drift_m: 0.06, track_turn_drift_deg: 10,
-         track_drift_fraction: 0.3, track_min_matched: 2, max_steps: 150}
+# table not beyond the remaining distance. The constant advance's 0.2 s is ours. The robot knows
+# only its estimate, so it stops when the estimate is within arrive_m - estimate_error_m (7 cm):
+# over 20 seeds of navigate-thesis (bench/navigate_sweep, 13 Dec 2026) the estimate was off by a
+# median 0.5 cm, 2.3 cm at the 95th percentile, 2.6 cm at most where it stopped at a waypoint
+# (5.8 cm at most anywhere, 1 stop in 100 beyond 3 cm). At every stop the pose is re-localised
+# among the poses near the tables' prediction only: within track_drift_m plus
+# track_drift_fraction of the advance, track_turn_drift_deg plus track_drift_fraction of the
+# turn; photos are added (pans outward) until track_sure_matched markers agree
+# (core/navigate/route_follower.h).
+follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, estimate_error_m: 0.03,
+         heading_tolerance_deg: 6, adapt_gains: true, track_drift_m: 0.06,
+         track_turn_drift_deg: 10, track_drift_fraction: 0.3, track_min_matched: 2,
+         track_sure_matched: 3, max_steps: 150}
 
 # What the simulated robot's primitives do, measured on it (robots/k0073.yaml as fitted by
 # `otslam fit-motion`, nominal battery, open floor, 100 runs per duration from rest, left turns:

@@ -175,7 +175,7 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
     }
     double drift = options.turn_drift_m;
     if (result.half_turns < options.max_half_turns) {
-      const double quarter_s = SecondsFor(options.tables.turn, M_PI / 2);
+      const double quarter_s = options.tables.turn.SecondsFor(M_PI / 2);
       for (int k = 0; k < 2 && result.status.ok(); ++k)
         result.status = robot.drive().Run(hal::Motion::kTurnLeft, hal::Seconds(quarter_s));
       ++result.half_turns;
@@ -193,7 +193,7 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
       if (std::abs(heading) > 1e-9) {
         result.status =
             robot.drive().Run(heading > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight,
-                              hal::Seconds(SecondsFor(options.tables.turn, std::abs(heading))));
+                              hal::Seconds(options.tables.turn.SecondsFor(std::abs(heading))));
       }
       AdvanceCheck check;
       if (result.status.ok())
@@ -237,10 +237,19 @@ LookResult LookAndRelocalise(hal::Robot& robot, const Detector& detect, const Ma
         candidates.end());
     if (candidates.size() < before) {
       Decide(stop.decision, options.relocalise);
-      char text[96];
-      std::snprintf(text, sizeof text, "%zu of %zu candidates contradict the earlier looks: ",
-                    before - candidates.size(), before);
-      result.log.push_back(text + stop.decision.why);
+      char text[200];
+      if (candidates.empty()) {
+        std::snprintf(text, sizeof text,
+                      "no match: all %zu candidates of this look contradict the earlier looks "
+                      "(none within %.0f cm of where a place possible before would be now)",
+                      before, 100 * drift);
+        stop.decision.why = text;
+        result.log.push_back(stop.decision.why);
+      } else {
+        std::snprintf(text, sizeof text, "%zu of %zu candidates contradict the earlier looks: ",
+                      before - candidates.size(), before);
+        result.log.push_back(text + stop.decision.why);
+      }
     }
   }
   if (robot.pan().Angle() != 0.0 && result.status.ok()) result.status = robot.pan().SetAngle(0.0);

@@ -94,14 +94,16 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     l.range_readings = f->IntegerOr("range_readings", l.range_readings);
   }
   if (auto f = config.Optional("follow")) {
-    f->ExpectOnlyKeys({"advance", "constant_advance_s", "arrive_m", "heading_tolerance_deg",
-                       "min_turn_s", "adapt_gains", "track_drift_m", "track_turn_drift_deg",
-                       "track_drift_fraction", "track_min_matched", "max_steps"});
+    f->ExpectOnlyKeys({"advance", "constant_advance_s", "arrive_m", "estimate_error_m",
+                       "heading_tolerance_deg", "min_turn_s", "adapt_gains", "track_drift_m",
+                       "track_turn_drift_deg", "track_drift_fraction", "track_min_matched",
+                       "track_sure_matched", "max_steps"});
     if (auto a = f->Optional("advance"))
       fo.advance = a->Choice({"constant", "variable"}) == "constant" ? AdvanceMode::kConstant
                                                                      : AdvanceMode::kVariable;
     fo.constant_advance_s = f->PositiveNumberOr("constant_advance_s", fo.constant_advance_s);
     fo.arrive_m = f->PositiveNumberOr("arrive_m", fo.arrive_m);
+    fo.estimate_error_m = f->NonNegativeNumberOr("estimate_error_m", fo.estimate_error_m);
     fo.heading_tolerance_rad = DegreesOr(*f, "heading_tolerance_deg", fo.heading_tolerance_rad);
     fo.min_turn_s = f->PositiveNumberOr("min_turn_s", fo.min_turn_s);
     fo.adapt_gains = f->BoolOr("adapt_gains", fo.adapt_gains);
@@ -109,6 +111,7 @@ NavigateOptions LoadNavigateOptions(const io::YamlField& config) {
     fo.track_turn_drift_rad = DegreesOr(*f, "track_turn_drift_deg", fo.track_turn_drift_rad);
     if (auto d = f->Optional("track_drift_fraction")) fo.track_drift_fraction = d->Number(0.0, 1.0);
     fo.track_min_matched = f->IntegerOr("track_min_matched", fo.track_min_matched);
+    fo.track_sure_matched = f->IntegerOr("track_sure_matched", fo.track_sure_matched);
     fo.max_steps = f->IntegerOr("max_steps", fo.max_steps);
   }
   if (auto f = config.Optional("tables")) {

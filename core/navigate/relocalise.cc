@@ -341,24 +341,40 @@ Relocalisation RelocaliseNear(const std::vector<SeenMarker>& sightings,
                               const std::vector<MapMarkerPose>& map_markers, const Layout& layout,
                               const ViewModel& view, const RelocaliseOptions& options,
                               const PoseGate& gate) {
-  return RelocaliseWhere(
+  Relocalisation result = RelocaliseWhere(
       sightings, map_markers, layout, view, options, {gate.predicted},
       [&](const geometry::Pose2& p) {
         return std::hypot(p.x - gate.predicted.x, p.y - gate.predicted.y) < gate.distance_m &&
                std::abs(geometry::WrapAngle(p.yaw - gate.predicted.yaw)) < gate.yaw_rad;
       });
+  if (result.verdict == Relocalisation::Verdict::kNoMatch) {  // "at any pose" would be untrue
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "no match: %zu markers seen, at most %d of them fit the map within %.0f cm and "
+                  "%.0f deg of the prediction (%d needed)",
+                  result.seen.size(),
+                  result.candidates.empty() ? 0 : result.candidates.front().matched,
+                  100 * gate.distance_m, gate.yaw_rad * 180 / M_PI, options.min_matched);
+    result.why = text;
+  }
+  return result;
 }
 
 void Decide(Relocalisation& result, const RelocaliseOptions& options) {
   char text[256];
-  if (result.candidates.empty() || result.candidates.front().matched < options.min_matched) {
+  if (result.candidates.empty()) {  // callers that rule poses out say which
+    result.verdict = Relocalisation::Verdict::kNoMatch;
+    std::snprintf(text, sizeof text, "no match: %zu markers seen, no pose left to choose from",
+                  result.seen.size());
+    result.why = text;
+    return;
+  }
+  if (result.candidates.front().matched < options.min_matched) {
     result.verdict = Relocalisation::Verdict::kNoMatch;
     std::snprintf(text, sizeof text,
                   "no match: %zu markers seen, at most %d of them fit the map at any pose (%d "
                   "needed)",
-                  result.seen.size(),
-                  result.candidates.empty() ? 0 : result.candidates.front().matched,
-                  options.min_matched);
+                  result.seen.size(), result.candidates.front().matched, options.min_matched);
     result.why = text;
     return;
   }

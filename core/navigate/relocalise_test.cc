@@ -194,7 +194,12 @@ TEST(Relocalise, NearAPredictionTwoWallMarkersDecide) {
   EXPECT_TRUE(Near(near.chosen()->pose, truth));
   // Predicted far off (30 cm), the truth is not in the gate, nor anything else.
   const PoseGate wrong{{1.05, 0.95, -M_PI / 2}, 0.10, 0.25};
-  EXPECT_EQ(RelocaliseNear(seen, arena, layout, View({0.0}), options, wrong).chosen(), nullptr);
+  const Relocalisation off = RelocaliseNear(seen, arena, layout, View({0.0}), options, wrong);
+  EXPECT_EQ(off.verdict, Relocalisation::Verdict::kNoMatch);
+  // It says where it looked (not "at any pose").
+  EXPECT_EQ(off.why,
+            "no match: 2 markers seen, at most 0 of them fit the map within 10 cm and 14 deg of "
+            "the prediction (2 needed)");
 }
 
 }  // namespace

@@ -15,29 +15,17 @@ const char* AdvanceModeName(AdvanceMode mode) {
 
 bool FollowOptions::IsValid(std::string* error) const {
   if (!(constant_advance_s > 0.0) || !(arrive_m > 0.0) || !(heading_tolerance_rad > 0.0) ||
-      !(min_turn_s > 0.0) || !(track_drift_m > 0.0) || !(track_turn_drift_rad > 0.0) ||
-      !(track_drift_fraction >= 0.0) || track_min_matched < 1 || max_steps < 1) {
+      !(estimate_error_m >= 0.0) || !(estimate_error_m < arrive_m) || !(min_turn_s > 0.0) ||
+      !(track_drift_m > 0.0) || !(track_turn_drift_rad > 0.0) || !(track_drift_fraction >= 0.0) ||
+      track_min_matched < 1 || track_sure_matched < track_min_matched || max_steps < 1) {
     *error =
         "follow: constant_advance_s, arrive_m, heading_tolerance, min_turn_s, track_drift and "
         "track_turn_drift positive; track_drift_fraction not negative; track_min_matched and "
-        "max_steps at least 1";
+        "max_steps at least 1; track_sure_matched at least track_min_matched; 0 <= "
+        "estimate_error_m < arrive_m";
     return false;
   }
   return plan.IsValid(error) && look.IsValid(error);
-}
-
-double SecondsFor(const explore::MotionTable& table, double amount) {
-  assert(!table.rows.empty());
-  const auto& rows = table.rows;
-  if (amount <= rows.front().amount) return rows.front().seconds * amount / rows.front().amount;
-  for (size_t i = 1; i < rows.size(); ++i) {
-    if (amount <= rows[i].amount || i + 1 == rows.size()) {
-      const auto& a = rows[i - 1];
-      const auto& b = rows[i];
-      return a.seconds + (b.seconds - a.seconds) * (amount - a.amount) / (b.amount - a.amount);
-    }
-  }
-  return rows.front().seconds * amount / rows.front().amount;  // a single row
 }
 
 RouteFollower::RouteFollower(hal::Robot& robot, Detector detect, const MapView& map,
@@ -99,8 +87,11 @@ bool RouteFollower::Relocalise(const PoseGate& gate, FollowStep& step, FollowRes
     const Relocalisation near =
         RelocaliseNear(stop.sightings, map_.markers, map_.layout, view, tracking, gate);
     if (const Candidate* chosen = near.chosen()) {
+      // Two markers decide the pose, but loosely (a few centimetres, more across the line of
+      // sight): more photos until more markers agree, the last sure answer kept.
       best = *chosen;
-      break;
+      if (chosen->matched >= options_.track_sure_matched) break;
+      continue;
     }
     LOG_DEBUG("step " << step.number << ", pan " << std::lround(pan * 180 / M_PI)
                       << " deg: " << near.why);
@@ -173,7 +164,7 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     const Eigen::Vector2d target = waypoints[w];
     const Eigen::Vector2d to = target - XY(pose);
     const double distance = to.norm();
-    if (distance < options_.arrive_m) {
+    if (distance < options_.ArrivalRadius()) {
       result.arrivals.push_back({target, static_cast<int>(result.steps.size())});
       ++w;
       continue;
@@ -192,8 +183,8 @@ FollowResult RouteFollower::Follow(const geometry::Pose2& start,
     PoseGate gate{pose, options_.track_drift_m, options_.track_turn_drift_rad};
     if (turn) {
       step.motion = bearing > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight;
-      step.seconds = std::max(options_.min_turn_s, SecondsFor(options_.look.tables.turn,
-                                                              std::abs(bearing) / turn_gain_));
+      step.seconds = std::max(options_.min_turn_s,
+                              options_.look.tables.turn.SecondsFor(std::abs(bearing) / turn_gain_));
       const double angle = options_.look.tables.turn.AmountFor(step.seconds) * turn_gain_;
       step.predicted.yaw = geometry::WrapAngle(pose.yaw + (bearing > 0 ? angle : -angle));
       gate.yaw_rad += options_.track_drift_fraction * angle;

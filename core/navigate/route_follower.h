@@ -31,6 +31,11 @@ struct FollowOptions {
   // under the 20 cm that would let it jump over the arrival circle).
   double constant_advance_s = 0.2;
   double arrive_m = 0.10;  // Algorithm 1: closer than 10 cm to the waypoint is there
+  // ... truly: the robot judges only its estimate, so it arrives when the estimate is within
+  // arrive_m - estimate_error_m, room for what the estimate may be off by (ours: 3 cm, above
+  // the 95th percentile of the error at every stop of 20 seeds, bench/navigate_sweep).
+  double estimate_error_m = 0.03;
+  double ArrivalRadius() const { return arrive_m - estimate_error_m; }
   // Turn before advancing when the waypoint's bearing is off by more than this.
   double heading_tolerance_rad = 6.0 * M_PI / 180.0;
   double min_turn_s = 0.04;  // shorter turns barely move the wheels
@@ -45,6 +50,9 @@ struct FollowOptions {
   double track_turn_drift_rad = 10.0 * M_PI / 180.0;
   double track_drift_fraction = 0.3;
   int track_min_matched = 2;
+  // A pose decided on fewer markers than this takes the next pan too (the sure answer with the
+  // most markers is kept): two wall markers fix it only to a few centimetres.
+  int track_sure_matched = 3;
   int max_steps = 150;  // motions (turns and advances) per route
   PlanOptions plan;
   LookOptions look = DefaultLookOptions();  // also the motion tables (look.tables)
@@ -71,14 +79,14 @@ struct StopView {
   std::vector<double> pans_rad;
 };
 
-// The robot believed itself at a waypoint (within arrive_m) after `steps` motions.
+// The robot believed itself at a waypoint (within ArrivalRadius()) after `steps` motions.
 struct Arrival {
   Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();  // map frame
   int steps = 0;                                       // 0: at the start already
 };
 
 struct FollowResult {
-  bool reached = false;  // the last waypoint within arrive_m (estimated)
+  bool reached = false;  // the last waypoint within ArrivalRadius() (estimated)
   std::string why;       // how it ended
   int advances = 0, turns = 0, photos = 0, replans = 0, full_relocalisations = 0;
   double robot_seconds = 0.0;  // clock spent on the route
@@ -124,9 +132,5 @@ class RouteFollower {
   double turn_gain_ = 1.0, advance_gain_ = 1.0;
   int gain_samples_turn_ = 0, gain_samples_advance_ = 0;
 };
-
-// The duration for which a table's primitive does `amount` (linear between rows, proportional
-// below the first, extrapolated beyond the last): the inverse of MotionTable::AmountFor.
-double SecondsFor(const explore::MotionTable& table, double amount);
 
 }  // namespace otslam::navigate

@@ -67,14 +67,15 @@ TEST(NavigateScenarios, ThesisArenaInThesisTest1sMapVariableAdvanceReachesTheGoa
   ASSERT_EQ(run.report()["runs"].size(), 2u);
   const nlohmann::json& variable = run.report()["runs"][0];
   const nlohmann::json& constant = run.report()["runs"][1];
-  ExpectTheRunReachesTheGoal(run, variable);
-  // Nothing moved since the mapping: a change reported here is a false one.
-  EXPECT_TRUE(variable["changes"].empty()) << variable["changes"];
-  EXPECT_TRUE(constant["changes"].empty()) << constant["changes"];
-  EXPECT_EQ(constant["collisions"].get<int>(), 0);
-  // Not checked: the constant advance reaching the goal. In the debug build at seed 1 it
-  // spends its 150-motion budget 89 cm from the goal (release: 37 motions, 6.2 cm; 3 of 20
-  // seeds fail in release, bench/navigate_sweep): not traced yet.
+  for (const nlohmann::json& r : {variable, constant}) {
+    ExpectTheRunReachesTheGoal(run, r);
+    // Issue 7: each waypoint truly within 10 cm where the robot believed itself there.
+    EXPECT_LE(r["worst_waypoint_error_m"].get<double>(), 0.10);
+    // Nothing moved since the mapping: a change reported here is a false one.
+    EXPECT_TRUE(r["changes"].empty()) << r["changes"];
+  }
+  // Fig. 4.1's direction (the 20-seed comparison: bench/navigate_sweep).
+  EXPECT_LT(variable["motions"].get<int>(), constant["motions"].get<int>());
 }
 
 TEST(NavigateScenarios, AMovedBoxIsReportedAndDrivenAround) {

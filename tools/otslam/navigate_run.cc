@@ -37,6 +37,8 @@ namespace {
 namespace fs = std::filesystem;
 using navigate::Candidate;
 
+Eigen::Vector2d XY(const geometry::Pose2& p) { return {p.x, p.y}; }
+
 bool Correct(const geometry::Pose2& a, const geometry::Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y) < 0.05 &&
          std::abs(geometry::WrapAngle(a.yaw - b.yaw)) < 5.0 * M_PI / 180.0;
@@ -310,15 +312,20 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
     // How far the truth was from each waypoint where the robot believed itself there, and from
     // the estimate at the worst stop.
     double worst_waypoint = 0.0, worst_stop = 0.0;
+    nlohmann::json arrivals = nlohmann::json::array(), stop_errors = nlohmann::json::array();
     for (const navigate::Arrival& a : result.arrivals) {
-      const geometry::Pose2& there = truth_at_stops[a.steps];
-      worst_waypoint =
-          std::max(worst_waypoint, (Eigen::Vector2d(there.x, there.y) - a.waypoint).norm());
+      const Eigen::Vector2d there = XY(truth_at_stops[a.steps]);
+      const Eigen::Vector2d believed = XY(result.trajectory[a.steps]);
+      worst_waypoint = std::max(worst_waypoint, (there - a.waypoint).norm());
+      arrivals.push_back({{"steps", a.steps},
+                          {"estimate_distance_m", (believed - a.waypoint).norm()},
+                          {"true_distance_m", (there - a.waypoint).norm()},
+                          {"estimate_error_m", (believed - there).norm()}});
     }
     for (size_t t = 0; t < std::min(truth_at_stops.size(), result.trajectory.size()); ++t) {
-      const geometry::Pose2& e = result.trajectory[t];
-      worst_stop =
-          std::max(worst_stop, std::hypot(e.x - truth_at_stops[t].x, e.y - truth_at_stops[t].y));
+      const double off = (XY(result.trajectory[t]) - XY(truth_at_stops[t])).norm();
+      worst_stop = std::max(worst_stop, off);
+      stop_errors.push_back(off);
     }
     std::printf("%s advance: %s; final error %.1f cm, %d motions, %.1f s, %d collisions\n", name,
                 result.why.c_str(), 100 * error, motions, result.robot_seconds, collisions);
@@ -364,6 +371,8 @@ int RunNavigate(const mission::Scenario& scenario, Setup& s, const fs::path& out
                     {"waypoints_reached", result.arrivals.size()},
                     {"worst_waypoint_error_m", worst_waypoint},
                     {"worst_stop_error_m", worst_stop},
+                    {"arrivals", arrivals},
+                    {"stop_errors_m", stop_errors},
                     {"collisions", collisions},
                     {"relocalisation", look.log},
                     {"changes", change_log},
