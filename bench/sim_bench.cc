@@ -27,7 +27,12 @@ double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 
 // Drives about the arena: forward while the ultrasonic sees more than 35 cm ahead, else turns
 // left in place by 0.3 s at a time until it does, a photo at every stop. (Turning by arcs, as an
-// earlier version did, travels up to 10 cm toward the wall it evades and scraped it.)
+// earlier version did, travels up to 10 cm toward the wall it evades and scraped it.) Each stop
+// waits for the robot to come to rest before it looks, as the exploration does (photo.settle_s):
+// read at once, the echo comes from a robot still coasting, and a turn's spin carried 20 degrees
+// into the next forward run (38 touches of the boxes and walls without photos, when the photo's
+// 0.25 s was the only pause).
+constexpr double kSettleS = 0.3;
 struct DriveFigures {
   double simulated_s = 0.0;
   double wall_s = 0.0;
@@ -47,6 +52,7 @@ DriveFigures ScriptedDrive(const sim::World& world, const sim::RobotModel& model
   const Clock::time_point start = Clock::now();
   const double cpu_start = CpuSeconds();
   auto stop_and_look = [&] {
+    (void)robot.clock().WaitFor(hal::Seconds(kSettleS));
     if (!photos) return;
     auto photo = robot.camera().Capture();
     f.photos += photo.ok() ? 1 : 0;
@@ -64,6 +70,10 @@ DriveFigures ScriptedDrive(const sim::World& world, const sim::RobotModel& model
   f.simulated_s = hal::ToSeconds(robot.clock().Now());
   f.steps = robot.steps();
   f.collisions = robot.ground_truth().collisions.size();
+  for (const sim::Collision& c : robot.ground_truth().collisions) {
+    std::printf("touch at %.2f s: %s at %.3f, %.3f m, %.3f m/s\n", hal::ToSeconds(c.time),
+                c.what.c_str(), c.point.x(), c.point.y(), c.speed_mps);
+  }
   return f;
 }
 
@@ -109,7 +119,8 @@ int main(int argc, char** argv) {
   const DriveFigures f = ScriptedDrive(world, model, photos);
   const double speed = f.simulated_s / f.cpu_s;
   std::printf(
-      "scripted drive: %.1f simulated s, %d primitives, %d photos, %zu collisions, in %.2f CPU s "
+      "scripted drive: %.1f simulated s, %d primitives, %d photos, %zu touches of walls and boxes, "
+      "in %.2f CPU s "
       "(%.2f wall s): %.0fx real time (ArduPilot SITL: about 100x; ratio %.1f)\n",
       f.simulated_s, f.primitives, f.photos, f.collisions, f.cpu_s, f.wall_s, speed, speed / 100.0);
   return 0;

@@ -56,45 +56,23 @@ void ExpectFloorMatches(const motion::FloorReference& floor,
 
 // Runs the rig on `robot` and compares each row with the true motion of the same runs, row by
 // row: the camera's mean and standard deviation against the truth's.
-void ExpectTablesMatchTheTruth(SimRobot& robot, SimOverheadRig& sim_rig,
+void ExpectTablesMatchTheTruth(SimRobot& robot, SimOverheadRig& rig,
                                const motion::CharacterizationOptions& options, double tolerance_cm,
                                double tolerance_deg) {
-  // The true motion of each run, read where the rig puts the robot back: the pose it leaves is
-  // the previous run's end.
-  std::vector<motion::MotionMeasure> truth;
-  geometry::Pose2 start;
-  motion::MotionKind last_kind = motion::MotionKind::kTurn;
-  bool first = true;
-  auto record_previous_run = [&]() {
-    if (!first) {
-      truth.push_back(motion::MeasureFromPoses(last_kind, start, robot.ground_truth().pose,
-                                               robot.model().back_marker.position_m));
-    }
-    first = false;
-  };
-  motion::CharacterizationRig rig = sim_rig.rig;
-  rig.reposition = [&, put_back = sim_rig.rig.reposition](motion::MotionKind kind) {
-    record_previous_run();
-    const hal::Status status = put_back(kind);
-    start = robot.ground_truth().pose;
-    last_kind = kind;
-    return status;
-  };
-  auto result = motion::RunCameraCharacterization(rig, options);
+  auto result = motion::RunCameraCharacterization(rig.rig, options);
   ASSERT_TRUE(result.ok()) << result.status().ToString();
-  record_previous_run();
   ASSERT_EQ(result->runs_without_marker, 0);
-  ASSERT_EQ(truth.size(), 3u * options.durations_s.size() * options.runs);
+  ASSERT_EQ(rig.truth->battery_levels.size(), 3u * options.durations_s.size() * options.runs);
+  const auto truth = TrueTablesOfTheRuns(rig, robot, options, result->runs_without_marker);
 
-  size_t k = 0;
   for (motion::MotionKind kind : motion::kMotionKinds) {
     const auto& rows = result->tables[static_cast<int>(kind)];
+    const auto& true_rows = truth[static_cast<int>(kind)];
     ASSERT_EQ(rows.size(), options.durations_s.size());
-    for (const motion::MotionRow& camera_row : rows) {
-      const std::vector<motion::MotionMeasure> runs(truth.begin() + k,
-                                                    truth.begin() + k + options.runs);
-      k += options.runs;
-      const motion::MotionRow true_row = motion::Summarize(camera_row.t_s, runs);
+    ASSERT_EQ(true_rows.size(), rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const motion::MotionRow& camera_row = rows[i];
+      const motion::MotionRow& true_row = true_rows[i];
       const std::string what =
           std::string(motion::MotionKindName(kind)) + " " + std::to_string(camera_row.t_s) + " s";
       std::printf(

@@ -7,9 +7,12 @@
 // thesis's and, with --out, writes turn.csv, arc.csv and straight.csv.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -46,6 +49,7 @@ struct CharacterizeArgs {
   motion::FloorMarkerOptions floor;
   double floor_marker_size_cm = 10.0;
   bool check_rig = false;
+  std::uint64_t seed = 0;  // simulator: 0 keeps the scenario's
 };
 
 const char* kYExplanation =
@@ -56,20 +60,28 @@ const char* kYExplanation =
     "this symmetric model (equal weight and friction on all four wheels) does not reproduce, so\n"
     "the simulated Y stays small; it is reported beside the thesis's, not fitted.\n";
 
-// `robot`: what the tables measured ("simulated", "this robot"), for the column heading.
-int Report(const std::array<std::vector<motion::MotionRow>, 3>& tables, const std::string& robot,
-           const std::string& out) {
-  int failures = 0;
+using Tables = std::array<std::vector<motion::MotionRow>, 3>;
+
+int RowsMeetingTheBar(const Tables& tables) {
+  int met = 0;
   for (motion::MotionKind kind : motion::kMotionKinds) {
     const auto& rows = tables[static_cast<int>(kind)];
-    std::printf("%s\n", motion::FormatComparison(kind, rows, robot).c_str());
     const auto& measured = motion::ThesisMotionTables()[static_cast<int>(kind)].rows;
     for (size_t i = 0; i < rows.size() && i < measured.size(); ++i) {
-      failures += motion::CheckBar(kind, measured[i], rows[i]).ok() ? 0 : 1;
+      met += motion::CheckBar(kind, measured[i], rows[i]).ok() ? 1 : 0;
     }
   }
+  return met;
+}
+
+// `robot`: what the tables measured ("simulated", "this robot"), for the column heading.
+int Report(const Tables& tables, const std::string& robot, const std::string& out) {
+  for (motion::MotionKind kind : motion::kMotionKinds) {
+    std::printf("%s\n",
+                motion::FormatComparison(kind, tables[static_cast<int>(kind)], robot).c_str());
+  }
   std::printf("bar: %d of 30 rows meet it (mean within max(sd, 2 deg / 1 cm), sd within x2)\n%s",
-              30 - failures, robot == "simulated" ? kYExplanation : "");
+              RowsMeetingTheBar(tables), robot == "simulated" ? kYExplanation : "");
   if (!out.empty()) {
     std::filesystem::create_directories(out);
     for (motion::MotionKind kind : motion::kMotionKinds) {
@@ -115,8 +127,10 @@ int CheckRig(const motion::OverheadCamera& overhead, const motion::FloorReferenc
   return kExitOk;
 }
 
+// `measured` (may be empty) hears the result before the tables are printed.
 int RunRig(const motion::CharacterizationRig& rig, const motion::CharacterizationOptions& options,
-           const motion::FloorReference& floor, const std::string& robot, const std::string& out) {
+           const motion::FloorReference& floor, const std::string& robot, const std::string& out,
+           const std::function<void(const motion::CharacterizationResult&)>& measured = {}) {
   auto result = motion::RunCameraCharacterization(
       rig, options, [](motion::MotionKind kind, const motion::MotionRow& row) {
         std::fprintf(stderr, "\r%s %.1f s done   ", motion::MotionKindName(kind), row.t_s);
@@ -130,15 +144,46 @@ int RunRig(const motion::CharacterizationRig& rig, const motion::Characterizatio
       "motion measured by detecting the back marker from a camera %.2f m above the floor, %d "
       "runs per row (%d runs left out: marker not seen)\n\n",
       floor.camera_height_m, options.runs, result->runs_without_marker);
+  if (measured) measured(*result);
   return Report(result->tables, robot, out);
 }
 
 #ifdef OTSLAM_HAVE_SIM
-int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot,
+// The camera's tables against the simulator's truth of the same runs: what the measurement
+// itself adds (camera calibration, the floor's plane, the back marker's detection and pose),
+// apart from the model's and the runs' chance.
+void ReportAgainstTheTruth(const Tables& camera, const Tables& truth,
+                           const std::vector<double>& battery_levels) {
+  if (truth[0].empty()) {
+    std::printf("(runs were left out: the camera's rows cannot be held against the truth)\n\n");
+    return;
+  }
+  double mean_deg = 0.0, mean_cm = 0.0, sd_deg = 0.0, sd_cm = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    for (size_t i = 0; i < camera[k].size(); ++i) {
+      const motion::MotionRow& c = camera[k][i];
+      const motion::MotionRow& t = truth[k][i];
+      mean_deg = std::max(mean_deg, std::abs(c.deg_mean - t.deg_mean));
+      mean_cm = std::max(mean_cm, std::abs(c.cm_mean - t.cm_mean));
+      sd_deg = std::max(sd_deg, std::abs(c.deg_sd - t.deg_sd));
+      sd_cm = std::max(sd_cm, std::abs(c.cm_sd - t.cm_sd));
+    }
+  }
+  std::printf(
+      "the same runs on the simulator's ground truth: %d of 30 rows meet the bar (the camera's: "
+      "%d); camera minus truth, largest over the rows: mean %.2f deg, %.2f cm; sd %.2f deg, "
+      "%.2f cm; battery at %.3f at the first run's start, %.3f at the last's\n\n",
+      RowsMeetingTheBar(truth), RowsMeetingTheBar(camera), mean_deg, mean_cm, sd_deg, sd_cm,
+      battery_levels.front(), battery_levels.back());
+}
+
+int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot, std::uint64_t seed,
                     motion::CharacterizationOptions options) {
   if (args.ground_truth) {
     sim::MotionExperimentOptions experiment;
     experiment.runs = args.runs;
+    experiment.seed = seed;
+    experiment.battery_level = robot.ground_truth().battery_level;
     std::array<std::vector<motion::MotionRow>, 3> tables;
     for (motion::MotionKind kind : motion::kMotionKinds) {
       tables[static_cast<int>(kind)] = sim::SimulateMotionTable(robot.model(), kind, experiment);
@@ -156,7 +201,13 @@ int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot,
   }
   PrintFloor("(simulated)", rig->floor, args.floor);
   if (args.check_rig) return CheckRig(rig->rig.overhead, rig->floor, options);
-  return RunRig(rig->rig, options, rig->floor, "simulated", args.out);
+  return RunRig(rig->rig, options, rig->floor, "simulated", args.out,
+                [&](const motion::CharacterizationResult& result) {
+                  ReportAgainstTheTruth(
+                      result.tables,
+                      sim::TrueTablesOfTheRuns(*rig, robot, options, result.runs_without_marker),
+                      rig->truth->battery_levels);
+                });
 }
 #endif
 
@@ -262,7 +313,13 @@ int Characterize(const CharacterizeArgs& args, const Context& context) {
                  args.backend.c_str());
     return kExitBadInput;
   }
-  if (args.backend != "sim") return CharacterizeWithUsbCamera(args, context, options);
+  if (args.backend != "sim") {
+    if (args.seed != 0) {
+      std::fprintf(stderr, "otslam: characterize: --seed is the simulator's only\n");
+      return kExitBadInput;
+    }
+    return CharacterizeWithUsbCamera(args, context, options);
+  }
 #ifdef OTSLAM_HAVE_SIM
   if (args.overhead_camera >= 0 || !args.overhead_calibration.empty()) {
     std::fprintf(stderr,
@@ -270,9 +327,11 @@ int Characterize(const CharacterizeArgs& args, const Context& context) {
                  "real robot; the simulator brings its own overhead camera\n");
     return kExitBadInput;
   }
-  auto robot = sim::OpenSimRobot(
-      sim::LoadSimConfig(args.config.empty() ? "scenarios/characterize.yaml" : args.config));
-  return CharacterizeSim(args, *robot, options);
+  sim::SimConfig config =
+      sim::LoadSimConfig(args.config.empty() ? "scenarios/characterize.yaml" : args.config);
+  if (args.seed != 0) config.seed = args.seed;
+  auto robot = sim::OpenSimRobot(config);
+  return CharacterizeSim(args, *robot, config.seed, options);
 #else
   std::fprintf(stderr, "otslam: characterize: this build has no simulator\n");
   return kExitBadInput;
@@ -318,6 +377,10 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
                   "The floor marker's printed side, cm")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 100.0));
+  sub->add_option("--seed", args->seed,
+                  "Simulator: the seed of the runs' chance (default: the scenario's; on ground "
+                  "truth each row's runs draw from seed + row)")
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   sub->add_flag("--check-rig", args->check_rig,
                 "Measure the floor, look for the back marker once, print what the camera sees "
                 "and stop: nothing moves (a real robot is not even opened)");
