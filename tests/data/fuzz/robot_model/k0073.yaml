@@ -4,31 +4,41 @@ chassis:
   width_m: 0.15
   height_m: 0.12
   mass_kg: 1.1
-  yaw_inertia_kgm2: 0
+  yaw_inertia_kgm2: 0.0189275
 wheels:
   front_left: [0.065, 0.072]
   rear_left: [-0.065, 0.072]
   front_right: [0.065, -0.072]
   rear_right: [-0.065, -0.072]
 motor:
-  no_load_speed_mps: 1.25
-  stall_force_n: 14
-  reflected_mass_kg: 0.1
-  gear_friction_n: 1.5
-  release_brake: 1.0
-  driver_drop_v: 3.3
+  no_load_speed_mps: 1.57308
+  stall_force_n: 4.56265
+  reflected_mass_kg: 0.005
+  gear_friction_n: 0.704979
+  release_brake: 0.335361
+  driver_drop_v: 0.464223
   stall_current_a: 1.5
 friction:
-  longitudinal: 1.0
-  lateral: 0.36
-  slip_smoothing_mps: 0.02
+  longitudinal: 3
+  lateral: 0.38312
+  slip_smoothing_mps: 0.403375
 variation:
-  duration_sd_s: 0.015
-  side_speed_sd: 0.03
+  turn:
+    duration_sd_s: 0.0149255
+    common_speed_sd: 0.0168149
+    side_speed_sd: 0.0270544
+  arc:
+    duration_sd_s: 0.0135863
+    common_speed_sd: 0.0192578
+    side_speed_sd: 0.0143758
+  straight:
+    duration_sd_s: 0.0149502
+    common_speed_sd: 0.00736215
+    side_speed_sd: 0.0102968
 battery:
   full_v: 8.4
   empty_v: 6
-  nominal_level: 0.55
+  nominal_level: 0.475136
   low_level: 0.08
   capacity_ah: 2
   idle_current_a: 0.5
