@@ -120,6 +120,8 @@ TEST(CharacterizeOnARealRobot, OptionsThatCannotWorkAreRefused) {
     {{"--backend", "pi", "--overhead-camera", camera, "--floor-marker-size", "0"},
      "--floor-marker-size"},
     {{"--backend", "lego", "--overhead-camera", camera}, "no backend 'lego' in this build"},
+    {{"--backend", "pi", "--overhead-camera", camera, "--seed", "3"},
+     "--seed is the simulator's only"},
 #if OTSLAM_HAVE_SIM
     {{"--backend", "sim", "--overhead-camera", camera},
      "--overhead-camera and --overhead-calibration are for a real robot"},
@@ -152,6 +154,21 @@ TEST(CharacterizeCheckRig, PrintsWhereTheCameraSeesTheBackMarker) {
   EXPECT_NEAR(y_cm, 30.0, 0.3);
   EXPECT_NEAR(heading_deg, 0.0, 0.5);
   EXPECT_THAT(out.output, Not(HasSubstr("Table 3.3")));  // no run
+}
+
+// --seed picks the runs' chance: the same seed repeats the tables, another one changes them.
+TEST(CharacterizeGroundTruth, TheSeedPicksTheRuns) {
+  auto tables = [](const std::string& seed) {
+    const Outcome out =
+        Characterize({"--backend", "sim", "--ground-truth", "--runs", "2", "--seed", seed,
+                      "--config", OTSLAM_SOURCE_DIR "/scenarios/characterize.yaml"});
+    EXPECT_EQ(out.exit_code, kExitOk) << out.errors;
+    EXPECT_THAT(out.output, HasSubstr("Table 3.5"));
+    return out.output;
+  };
+  const std::string five = tables("5");
+  EXPECT_EQ(tables("5"), five);
+  EXPECT_NE(tables("6"), five);
 }
 #endif
 
