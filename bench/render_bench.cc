@@ -2,9 +2,9 @@
 // thesis lens's distortion, blur, vignetting and noise (the defaults), from poses all around the
 // arena, per renderer configuration; the post-processing stages alone; and the one-off set-up
 // (OSMesa context, marker textures, the first photo's texture baking, shader compilation and
-// distortion maps). Process CPU time, so llvmpipe's threads are counted if it has any; run it on
-// one core with llvmpipe in the calling thread, as the README's figures were:
-//     LP_NUM_THREADS=0 taskset -c 0 build/release/bench/render_bench
+// distortion maps). Process CPU time, so llvmpipe's threads would be counted if it had any (the
+// renderer runs it in the calling thread unless LP_NUM_THREADS says otherwise); on one core:
+//     taskset -c 0 build/release/bench/render_bench
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -37,13 +37,14 @@ Eigen::Isometry3d Pose(int k, int n) {
   return CameraPoseInWorld(base, 0.0, mount);
 }
 
-enum Config { kDefault, kOneSample, kOneSampleMultisample4, kColour };
+enum Config { kDefault, kOneSample, kOneSampleMultisample4, kColour, kWholePhotoSupersampled };
 
 RendererOptions Options(int config) {
   RendererOptions options = DefaultRendererOptions();
   if (config == kOneSample || config == kOneSampleMultisample4) options.supersampling = 1;
   if (config == kOneSampleMultisample4) options.multisamples = 4;
   if (config == kColour) options.colour = true;
+  if (config == kWholePhotoSupersampled) options.supersample_markers_only = false;
   return options;
 }
 
@@ -60,10 +61,10 @@ void BM_Photo(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Photo)
-    // 0 default (grey, 2x2 supersampling), 1 one sample per pixel, 2 one sample and MSAA 4,
-    // 3 colour (2x2)
+    // 0 default (grey, 2x2 supersampling around the markers), 1 one sample per pixel, 2 one
+    // sample and MSAA 4, 3 colour (2x2 around the markers), 4 2x2 over the whole photo
     ->ArgName("config")
-    ->DenseRange(kDefault, kColour)
+    ->DenseRange(kDefault, kWholePhotoSupersampled)
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 

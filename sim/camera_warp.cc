@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <climits>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -101,10 +102,39 @@ CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) 
 }
 
 cv::Mat CameraWarp::Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const {
-  if (map1.empty()) return pinhole_image;
+  if (map1.empty()) return pinhole_image.clone();
   cv::Mat out;
   cv::remap(pinhole_image, out, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, border);
   return out;
+}
+
+cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
+  if (map1.empty()) return output;  // the pinhole is the output
+  // map1 holds each output pixel's bilinear read's top-left pixel; it reads that and the next.
+  int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
+  for (int v = output.y; v < output.y + output.height; ++v) {
+    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
+    for (int u = output.x; u < output.x + output.width; ++u) {
+      x_lo = std::min<int>(x_lo, row[u][0]);
+      x_hi = std::max<int>(x_hi, row[u][0]);
+      y_lo = std::min<int>(y_lo, row[u][1]);
+      y_hi = std::max<int>(y_hi, row[u][1]);
+    }
+  }
+  return cv::Rect(x_lo, y_lo, x_hi - x_lo + 2, y_hi - y_lo + 2) &
+         cv::Rect(0, 0, pinhole.width, pinhole.height);
+}
+
+void CameraWarp::ApplyRegion(const cv::Mat& pinhole_image, const cv::Rect& output,
+                             const cv::Scalar& border, cv::Mat& out) const {
+  if (map1.empty()) {
+    pinhole_image(output).copyTo(out);
+    return;
+  }
+  // cv::remap reads each output pixel's maps alone: the rectangle's pixels come out as in the
+  // whole image's.
+  cv::remap(pinhole_image, out, map1(output), map2(output), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            border);
 }
 
 }  // namespace otslam::sim

@@ -27,6 +27,14 @@ struct CameraWarp {
   // type); `border` fills rays the pinhole image misses (none, by construction, unless the lens
   // folds over).
   cv::Mat Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const;
+
+  // The pixels of the pinhole image that `Apply` reads for the output pixels in `output` (a
+  // rectangle of the output, at `supersampling` times the camera's size).
+  cv::Rect PinholeRectFor(const cv::Rect& output) const;
+  // Apply for the output pixels in `output` only, into `out` (that rectangle's size, same type):
+  // the pixels Apply gives there, reading only PinholeRectFor(output) of `pinhole_image`.
+  void ApplyRegion(const cv::Mat& pinhole_image, const cv::Rect& output, const cv::Scalar& border,
+                   cv::Mat& out) const;
 };
 
 // Precondition: supersampling >= 1.

@@ -84,10 +84,16 @@ void Colour(const Eigen::Vector3d& rgb) { glColor3d(rgb.x(), rgb.y(), rgb.z()); 
 
 GlScene::GlScene(const World& world, const RendererOptions& options)
     : world_(world), options_(options) {
+  // llvmpipe's rasteriser threads, read when the first context is made: none, unless the user
+  // asks (LP_NUM_THREADS=n). Rendering in the calling thread keeps a photo's cost on one core,
+  // as the simulator's budget counts it, and spares the machine's other runs (ctest, the sweeps)
+  // from threads that wait on each other; the pixels are the same either way.
+  static std::once_flag single_threaded;
+  std::call_once(single_threaded, [] { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); });
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,
-                            24,
+                            0,
                             OSMESA_STENCIL_BITS,
                             0,
                             OSMESA_ACCUM_BITS,
@@ -97,12 +103,19 @@ GlScene::GlScene(const World& world, const RendererOptions& options)
                             0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!context_) throw std::runtime_error("OSMesa: cannot create an offscreen OpenGL context");
-  MakeCurrent(16, 16);
+  // The views are drawn into framebuffer objects (Target); OSMesa's own buffer only makes the
+  // context current.
+  constexpr int kWindow = 16;
+  window_.assign(kWindow * kWindow * 4, 0);
+  if (!OSMesaMakeCurrent(AsContext(context_), window_.data(), GL_UNSIGNED_BYTE, kWindow, kWindow)) {
+    throw std::runtime_error("OSMesa: cannot make the context current");
+  }
   const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
   if (extensions && std::strstr(extensions, "GL_EXT_texture_filter_anisotropic")) {
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max_anisotropy_);
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   BuildStaticScene();
 }
 
@@ -110,44 +123,43 @@ GlScene::~GlScene() {
   if (context_) OSMesaDestroyContext(AsContext(context_));
 }
 
-void GlScene::MakeCurrent(int width, int height) {
-  if (width != buffer_width_ || height != buffer_height_) {
-    buffer_.assign(static_cast<size_t>(width) * height * 4, 0);
-    buffer_width_ = width;
-    buffer_height_ = height;
-  }
-  if (!OSMesaMakeCurrent(AsContext(context_), buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-    throw std::runtime_error("OSMesa: cannot make the context current");
+namespace {
+
+// A framebuffer with a colour and a depth renderbuffer of `samples` samples per pixel.
+void MakeFramebuffer(int width, int height, int samples, unsigned* framebuffer, unsigned* colour,
+                     unsigned* depth) {
+  glGenFramebuffers(1, framebuffer);
+  glGenRenderbuffers(1, colour);
+  glGenRenderbuffers(1, depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, *colour);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, *depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, *framebuffer);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *colour);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("OSMesa: no " + std::to_string(width) + "x" + std::to_string(height) +
+                             " framebuffer with " + std::to_string(samples) + " samples per pixel");
   }
 }
 
-void GlScene::BindMultisampleTarget(int width, int height) {
-  if (width != msaa_width_ || height != msaa_height_) {
-    if (msaa_framebuffer_) {
-      glDeleteFramebuffers(1, &msaa_framebuffer_);
-      glDeleteRenderbuffers(1, &msaa_colour_);
-      glDeleteRenderbuffers(1, &msaa_depth_);
-    }
-    glGenFramebuffers(1, &msaa_framebuffer_);
-    glGenRenderbuffers(1, &msaa_colour_);
-    glGenRenderbuffers(1, &msaa_depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options_.multisamples, GL_RGBA8, width,
-                                     height);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options_.multisamples, GL_DEPTH_COMPONENT24,
-                                     width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error("OSMesa: no multisampled framebuffer with " +
-                               std::to_string(options_.multisamples) + " samples");
-    }
-    msaa_width_ = width;
-    msaa_height_ = height;
+}  // namespace
+
+GlScene::Target& GlScene::TargetFor(int width, int height) {
+  for (Target& target : targets_) {
+    if (target.width == width && target.height == height) return target;
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_framebuffer_);
+  Target& target = targets_.emplace_back();
+  target.width = width;
+  target.height = height;
+  MakeFramebuffer(width, height, 0, &target.framebuffer, &target.colour, &target.depth);
+  if (options_.multisamples > 1) {
+    MakeFramebuffer(width, height, options_.multisamples, &target.msaa_framebuffer,
+                    &target.msaa_colour, &target.msaa_depth);
+  }
+  target.pixels.create(height, width, options_.colour ? CV_8UC3 : CV_8UC1);
+  return target;
 }
 
 Eigen::Vector3d GlScene::SensorAlbedo(const Eigen::Vector3d& albedo_rgb) const {
@@ -417,6 +429,28 @@ void GlScene::BuildStaticScene() {
   glEndList();
 }
 
+bool GlScene::HidesTheExterior(const Eigen::Vector3d& camera) const {
+  // Inside the walls and below their tops, every ray to the exterior (tops, outer sides, the
+  // floor beyond) crosses an inner face of a wall first. The clearance keeps the near plane from
+  // cutting a wall open.
+  constexpr double kClearanceM = 0.02;
+  const auto& polygon = world_.walls.polygon;
+  if (camera.z() <= 0.0 || camera.z() >= world_.walls.height_m) return false;
+  const Eigen::Vector2d p = camera.head<2>();
+  bool inside = false;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[j];
+    const Eigen::Vector2d& b = polygon[i];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+      inside = !inside;
+    }
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    if ((a + t * (b - a) - p).norm() < kClearanceM) return false;
+  }
+  return inside;
+}
+
 unsigned GlScene::MarkerTexture(const PlacedMarker& marker) {
   const int square = options_.marker_texels;
   const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
@@ -498,16 +532,19 @@ void GlScene::DrawBody(const RenderBody& body) {
   DrawMarkers(body.markers, body.T_world_body);
 }
 
-cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
-                        std::span<const RenderBody> bodies) {
+const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
+                               const camera::CameraModel& pinhole,
+                               std::span<const RenderBody> bodies,
+                               std::span<const cv::Rect> regions) {
   const int w = pinhole.width, h = pinhole.height;
-  MakeCurrent(w, h);
   BakeVisiblePatches(T_world_camera, pinhole);
-  if (options_.multisamples > 1) BindMultisampleTarget(w, h);
+  Target& target = TargetFor(w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER,
+                    target.msaa_framebuffer ? target.msaa_framebuffer : target.framebuffer);
   glViewport(0, 0, w, h);
   // Camera-frame points straight to clip space with OpenCV's pixel centres: NDC x = 2 (u + 0.5)
-  // / w - 1. Image row v lands on framebuffer row v counted from the bottom, which OSMesa stores
-  // first, so the buffer reads top row first with no flip.
+  // / w - 1. Image row v lands on framebuffer row v counted from the bottom, which glReadPixels
+  // returns first, so the pixels read top row first with no flip.
   const double a = (kFar + kNear) / (kFar - kNear), b = -2.0 * kFar * kNear / (kFar - kNear);
   Eigen::Matrix4d projection;
   projection << 2 * pinhole.fx / w, 0, 2 * (pinhole.cx + 0.5) / w - 1, 0,  //
@@ -523,24 +560,44 @@ cv::Mat GlScene::Render(const Eigen::Isometry3d& T_world_camera, const camera::C
   const double background = world_.lighting.background;
   glClearColor(static_cast<float>(background), static_cast<float>(background),
                static_cast<float>(background), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
   glDisable(GL_LIGHTING);
   glShadeModel(GL_SMOOTH);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glCallList(static_list_);
-  for (const RenderBody& body : bodies) DrawBody(body);
-  glCallList(exterior_list_);
-  if (options_.multisamples > 1) {
-    // Resolve: each pixel the mean of its samples, into OSMesa's buffer.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_framebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // Half the cost of drawing the exterior is its depth test against the arena that hides it.
+  const bool exterior_hidden = HidesTheExterior(T_world_camera.translation());
+  const cv::Rect whole(0, 0, w, h);
+  const std::span<const cv::Rect> drawn = regions.empty() ? std::span(&whole, 1) : regions;
+  // The scissor keeps llvmpipe from shading (and clearing) anything outside the rectangle.
+  glEnable(GL_SCISSOR_TEST);
+  for (const cv::Rect& region : drawn) {
+    assert((region & whole) == region);
+    glScissor(region.x, region.y, region.width, region.height);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glCallList(static_list_);
+    for (const RenderBody& body : bodies) DrawBody(body);
+    if (!exterior_hidden) glCallList(exterior_list_);
   }
-  glFinish();
-  return cv::Mat(h, w, CV_8UC4, buffer_.data());
+  glDisable(GL_SCISSOR_TEST);
+  if (target.msaa_framebuffer) {
+    // Resolve: each pixel the mean of its samples.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.msaa_framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    for (const cv::Rect& r : drawn) {
+      glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
+                        r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+  // Grey scenes have R = G = B: the red channel is the grey image.
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  for (const cv::Rect& r : drawn) {
+    glReadPixels(r.x, r.y, r.width, r.height, options_.colour ? GL_BGR : GL_RED, GL_UNSIGNED_BYTE,
+                 target.pixels.ptr(r.y, r.x));
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return target.pixels;
 }
 
 }  // namespace otslam::sim

@@ -26,10 +26,13 @@ class GlScene {
   GlScene(const GlScene&) = delete;
   GlScene& operator=(const GlScene&) = delete;
 
-  // The view through `pinhole` (its distortion is ignored) as RGBA, top row first. The returned
-  // matrix points into the scene's buffer: valid until the next Render.
-  cv::Mat Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
-                 std::span<const RenderBody> bodies);
+  // The view through `pinhole` (its distortion is ignored), grey (CV_8UC1) or BGR (CV_8UC3) as
+  // the options say, top row first. With `regions` (rectangles of the pinhole image), only they
+  // are drawn and read back, the other pixels keep whatever the last view left there: drawing
+  // costs in proportion to the pixels drawn. The returned matrix is the scene's own buffer for
+  // this size: valid until the next Render of that size.
+  const cv::Mat& Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
+                        std::span<const RenderBody> bodies, std::span<const cv::Rect> regions = {});
 
  private:
   // A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
@@ -50,8 +53,16 @@ class GlScene {
     double radius;
   };
 
-  void MakeCurrent(int width, int height);
-  void BindMultisampleTarget(int width, int height);
+  // An offscreen framebuffer of one size (OSMesa's own buffer would be copied whole after every
+  // view), multisampled first when the options ask for it, and the pixels read back from it.
+  struct Target {
+    int width = 0, height = 0;
+    unsigned framebuffer = 0, colour = 0, depth = 0;
+    unsigned msaa_framebuffer = 0, msaa_colour = 0, msaa_depth = 0;  // 0 without multisampling
+    cv::Mat pixels;
+  };
+
+  Target& TargetFor(int width, int height);
   cv::Mat Bake(const Patch& patch) const;  // CV_8UC1 (grey) or CV_8UC3 (colour), light included
   unsigned AddPatch(const Patch& patch);   // a texture name, baked when first in view
   void BakeVisiblePatches(const Eigen::Isometry3d& T_world_camera,
@@ -61,6 +72,8 @@ class GlScene {
   void DrawMarkers(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame);
   void DrawBody(const RenderBody& body);
   void BuildStaticScene();
+  // Whether the arena hides its exterior list from a camera at `camera` (world frame).
+  bool HidesTheExterior(const Eigen::Vector3d& camera) const;
   // Albedo as the sensor sees it: unchanged in colour, its luminance on all channels in grey.
   Eigen::Vector3d SensorAlbedo(const Eigen::Vector3d& albedo_rgb) const;
   // Colour of a surface point under the world's light, at the options' exposure (1 = full scale).
@@ -69,12 +82,9 @@ class GlScene {
 
   World world_;
   RendererOptions options_;
-  void* context_ = nullptr;  // OSMesaContext
-  std::vector<unsigned char> buffer_;
-  int buffer_width_ = 0, buffer_height_ = 0;
-  // Multisampled framebuffer, resolved into buffer_ after drawing (options_.multisamples > 1).
-  unsigned msaa_framebuffer_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
-  int msaa_width_ = 0, msaa_height_ = 0;
+  void* context_ = nullptr;            // OSMesaContext
+  std::vector<unsigned char> window_;  // OSMesa's buffer: a few pixels, never drawn to
+  std::vector<Target> targets_;
   float max_anisotropy_ = 1.0f;
   std::vector<unsigned> textures_;
   std::vector<UnbakedPatch> unbaked_;

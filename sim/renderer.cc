@@ -4,9 +4,11 @@
 #include <cmath>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "sim/camera_warp.h"
 #include "sim/gl_scene.h"
+#include "sim/marker_regions.h"
 #include "sim/sensor_effects.h"
 #include "sim/top_down.h"
 
@@ -55,9 +57,26 @@ std::shared_ptr<const CameraWarp> SharedCameraWarp(const camera::CameraModel& ca
 
 // What a camera model needs, computed on its first photo.
 struct CameraSetup {
-  std::shared_ptr<const CameraWarp> warp;
+  std::shared_ptr<const CameraWarp> warp;      // at the options' supersampling
+  std::shared_ptr<const CameraWarp> one_warp;  // at one sample per pixel
   SensorEffects effects;
 };
+
+// A photo's markers in the world frame: the world's and those the bodies carry.
+std::vector<PlacedMarker> MarkersInWorld(const World& world, std::span<const RenderBody> bodies) {
+  std::vector<PlacedMarker> markers = world.markers;
+  for (const RenderBody& body : bodies) {
+    for (PlacedMarker marker : body.markers) {
+      marker.T_world_marker = body.T_world_body * marker.T_world_marker;
+      markers.push_back(marker);
+    }
+  }
+  return markers;
+}
+
+// Regions covering more of the photo than this are drawn as one supersampled photo: drawing a
+// pixel at one sample costs about a quarter of drawing it at 2x2, and the regions come on top.
+constexpr double kMostOfThePhoto = 0.6;
 
 }  // namespace
 
@@ -72,7 +91,7 @@ struct Renderer::Impl {
     for (const auto& setup : setups) {
       if (SameCamera(setup.warp->camera, camera)) return setup;
     }
-    setups.push_back({SharedCameraWarp(camera, options.supersampling),
+    setups.push_back({SharedCameraWarp(camera, options.supersampling), SharedCameraWarp(camera, 1),
                       SensorEffects(options, camera.width, camera.height)});
     return setups.back();
   }
@@ -92,17 +111,39 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
                                std::span<const RenderBody> bodies) {
   assert(camera.IsValid(nullptr));
   const CameraSetup& setup = impl_->SetupFor(camera);
-  const cv::Mat rgba = impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies);
-  cv::Mat image;
-  if (impl_->options.colour) {
-    cv::cvtColor(rgba, image, cv::COLOR_RGBA2BGR);
-  } else {
-    cv::extractChannel(rgba, image, 0);  // grey scenes have R = G = B
+  const int ss = impl_->options.supersampling;
+  const cv::Scalar border = cv::Scalar::all(255.0 * impl_->world.lighting.background);
+  std::optional<std::vector<cv::Rect>> regions;
+  if (ss > 1 && impl_->options.supersample_markers_only) {
+    regions = MarkerRegions(T_world_camera, camera, setup.one_warp->pinhole,
+                            MarkersInWorld(impl_->world, bodies));
+    double area = 0.0;
+    for (const cv::Rect& r : *regions) area += r.area();
+    if (area > kMostOfThePhoto * camera.width * camera.height) regions.reset();
   }
-  const double background = 255.0 * impl_->world.lighting.background;
-  image = setup.warp->Apply(image, cv::Scalar::all(background));
-  if (impl_->options.supersampling > 1) {
-    cv::resize(image, image, cv::Size(camera.width, camera.height), 0, 0, cv::INTER_AREA);
+  cv::Mat image;
+  if (!regions) {
+    image =
+        setup.warp->Apply(impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies), border);
+    if (ss > 1) {
+      cv::resize(image, image, cv::Size(camera.width, camera.height), 0, 0, cv::INTER_AREA);
+    }
+  } else {
+    image = setup.one_warp->Apply(
+        impl_->scene.Render(T_world_camera, setup.one_warp->pinhole, bodies), border);
+    std::vector<cv::Rect> fine_regions, pinhole_regions;
+    for (const cv::Rect& r : *regions) {
+      fine_regions.emplace_back(r.x * ss, r.y * ss, r.width * ss, r.height * ss);
+      pinhole_regions.push_back(setup.warp->PinholeRectFor(fine_regions.back()));
+    }
+    const cv::Mat& fine =
+        impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies, pinhole_regions);
+    cv::Mat fine_region;
+    for (size_t k = 0; k < regions->size(); ++k) {
+      setup.warp->ApplyRegion(fine, fine_regions[k], border, fine_region);
+      cv::Mat photo_region = image((*regions)[k]);
+      cv::resize(fine_region, photo_region, photo_region.size(), 0, 0, cv::INTER_AREA);
+    }
   }
   setup.effects.Apply(image, rng);
   return image;

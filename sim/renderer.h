@@ -25,11 +25,16 @@ struct RendererOptions {
   // axis (1..4) and area-averages it, which filters the markers' textures as well as the
   // geometric edges; OpenGL multisampling (1 = off, 4 samples per pixel) smooths the geometric
   // edges only (walls, boxes, the markers' outer border), the markers' black squares being
-  // texture edges. CPU per 640x480 photo on llvmpipe (README): about 19 ms at 2x2, 5.7 ms at 1
-  // sample, 16 ms at 1 sample with MSAA 4. The default stays 2x2, the pixels every test and
-  // scenario run was made with: the detector's tests pass at 1 sample too, but the single-seed
-  // end-to-end runs (tests/scenario_run_test.cc) change course with any change of pixels.
+  // texture edges. At one sample a frontal marker off to one side reads 2.5 degrees turned
+  // (RendererTest.DetectedFacingOfAFrontalMarkerOffCentreIsTrue); at 2x2 it reads true.
   int supersampling = 2;
+  // Supersampling only where markers are (sim/marker_regions.h: each marker facing the camera,
+  // its quiet zone and a few pixels more; the whole photo when they cover most of it), the rest
+  // of the photo at one sample per pixel. The markers' pixels are those of the whole photo
+  // supersampled, but for the blur's reach at a region's edge (tested); the floor and walls are
+  // mipmapped textures, which one sample filters well. CPU per photo (README): about the cost
+  // at one sample plus the regions' share of the cost at 2x2.
+  bool supersample_markers_only = true;
   int multisamples = 1;
   // Scene-to-sensor gain: a white surface under irradiance 1 (worlds/README.md) reads 255 at 1.
   double exposure = 1.0;
