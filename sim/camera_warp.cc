@@ -24,18 +24,19 @@ bool SameCamera(const camera::CameraModel& a, const camera::CameraModel& b) {
          a.cx == b.cx && a.cy == b.cy && a.distortion == b.distortion;
 }
 
-CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) {
-  assert(supersampling >= 1);
-  const int ss = supersampling;
-  CameraWarp warp;
-  warp.camera = camera;
-  warp.supersampling = ss;
-  warp.pinhole = camera;
-  warp.pinhole.distortion = {};
-  if (!HasDistortion(camera)) {
+std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
+                                        std::span<const int> supersamplings) {
+  std::vector<CameraWarp> warps;
+  for (const int ss : supersamplings) {
+    assert(ss >= 1);
+    CameraWarp& warp = warps.emplace_back();
+    warp.camera = camera;
+    warp.supersampling = ss;
+    warp.pinhole = camera;
+    warp.pinhole.distortion = {};
     warp.pinhole = warp.pinhole.ScaledTo(camera.width * ss, camera.height * ss);
-    return warp;
   }
+  if (!HasDistortion(camera)) return warps;
 
   // Undistorted rays of every output pixel, and their extent. A polynomial lens model can fold
   // over near the corners (the thesis's k3 = -1.03 does beyond a distorted radius of 0.68, the
@@ -75,30 +76,40 @@ CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) 
   // The pinhole keeps fx, fy (the same sampling density at the centre) and grows to hold every
   // ray plus a margin for the bilinear reads at the edge.
   constexpr double kMarginPx = 2.0;
-  warp.pinhole.cx = std::ceil(-x_min * camera.fx + kMarginPx);
-  warp.pinhole.cy = std::ceil(-y_min * camera.fy + kMarginPx);
-  warp.pinhole.width = static_cast<int>(std::ceil(warp.pinhole.cx + x_max * camera.fx + kMarginPx));
-  warp.pinhole.height =
-      static_cast<int>(std::ceil(warp.pinhole.cy + y_max * camera.fy + kMarginPx));
-  warp.pinhole = warp.pinhole.ScaledTo(warp.pinhole.width * ss, warp.pinhole.height * ss);
+  camera::CameraModel pinhole = camera;
+  pinhole.distortion = {};
+  pinhole.cx = std::ceil(-x_min * camera.fx + kMarginPx);
+  pinhole.cy = std::ceil(-y_min * camera.fy + kMarginPx);
+  pinhole.width = static_cast<int>(std::ceil(pinhole.cx + x_max * camera.fx + kMarginPx));
+  pinhole.height = static_cast<int>(std::ceil(pinhole.cy + y_max * camera.fy + kMarginPx));
 
-  // The rays of the supersampled pixels, interpolated between the exact rays of the output's
-  // pixels (the field is smooth; inverting the lens at every sub-pixel would cost ss^2 times as
-  // much). cv::resize aligns pixel centres as CameraModel::ScaledTo does.
-  if (ss > 1) {
-    cv::resize(rays, rays, cv::Size(camera.width * ss, camera.height * ss), 0, 0, cv::INTER_LINEAR);
-  }
-  const camera::CameraModel& ph = warp.pinhole;
-  cv::Mat map(rays.rows, rays.cols, CV_32FC2);
-  for (int v = 0; v < rays.rows; ++v) {
-    for (int u = 0; u < rays.cols; ++u) {
-      const cv::Vec2f xy = rays.at<cv::Vec2f>(v, u);
-      map.at<cv::Vec2f>(v, u) = {static_cast<float>(ph.fx * xy[0] + ph.cx),
-                                 static_cast<float>(ph.fy * xy[1] + ph.cy)};
+  for (CameraWarp& warp : warps) {
+    const int ss = warp.supersampling;
+    warp.pinhole = pinhole.ScaledTo(pinhole.width * ss, pinhole.height * ss);
+    // The rays of the supersampled pixels, interpolated between the exact rays of the output's
+    // pixels (the field is smooth; inverting the lens at every sub-pixel would cost ss^2 times
+    // as much). cv::resize aligns pixel centres as CameraModel::ScaledTo does.
+    cv::Mat fine_rays = rays;
+    if (ss > 1) {
+      cv::resize(rays, fine_rays, cv::Size(camera.width * ss, camera.height * ss), 0, 0,
+                 cv::INTER_LINEAR);
     }
+    const camera::CameraModel& ph = warp.pinhole;
+    cv::Mat map(fine_rays.rows, fine_rays.cols, CV_32FC2);
+    for (int v = 0; v < fine_rays.rows; ++v) {
+      for (int u = 0; u < fine_rays.cols; ++u) {
+        const cv::Vec2f xy = fine_rays.at<cv::Vec2f>(v, u);
+        map.at<cv::Vec2f>(v, u) = {static_cast<float>(ph.fx * xy[0] + ph.cx),
+                                   static_cast<float>(ph.fy * xy[1] + ph.cy)};
+      }
+    }
+    cv::convertMaps(map, cv::Mat(), warp.map1, warp.map2, CV_16SC2);
   }
-  cv::convertMaps(map, cv::Mat(), warp.map1, warp.map2, CV_16SC2);
-  return warp;
+  return warps;
+}
+
+CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) {
+  return std::move(MakeCameraWarps(camera, std::span(&supersampling, 1)).front());
 }
 
 cv::Mat CameraWarp::Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const {

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <span>
+#include <vector>
 
 #include "core/camera/camera_model.h"
 
@@ -39,6 +41,9 @@ struct CameraWarp {
 
 // Precondition: supersampling >= 1.
 CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling = 1);
+// The warps at several supersamplings, inverting the lens once for all of them.
+std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
+                                        std::span<const int> supersamplings);
 
 // Field by field, for caching warps per camera model.
 bool SameCamera(const camera::CameraModel& a, const camera::CameraModel& b);

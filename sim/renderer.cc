@@ -41,18 +41,27 @@ RendererOptions DefaultRendererOptions() { return RendererOptions{}; }
 
 namespace {
 
-// The distortion maps of a camera model, made once per process: inverting the lens at every
-// pixel takes 40 ms (over a second in a debug build), and every renderer wants the same maps.
-std::shared_ptr<const CameraWarp> SharedCameraWarp(const camera::CameraModel& camera,
-                                                   int supersampling) {
+// The distortion maps of a camera model at one sample per pixel and at `supersampling`, made
+// once per process: inverting the lens at every pixel takes 40 ms (over a second in a debug
+// build), and every renderer wants the same maps.
+std::pair<std::shared_ptr<const CameraWarp>, std::shared_ptr<const CameraWarp>> SharedCameraWarps(
+    const camera::CameraModel& camera, int supersampling) {
   static std::mutex mutex;
   static std::vector<std::shared_ptr<const CameraWarp>> warps;
   const std::lock_guard<std::mutex> lock(mutex);
-  for (const auto& warp : warps) {
-    if (SameCamera(warp->camera, camera) && warp->supersampling == supersampling) return warp;
+  auto find = [&](int ss) -> std::shared_ptr<const CameraWarp> {
+    for (const auto& warp : warps) {
+      if (SameCamera(warp->camera, camera) && warp->supersampling == ss) return warp;
+    }
+    return nullptr;
+  };
+  if (!find(supersampling) || !find(1)) {
+    const int both[] = {1, supersampling};
+    for (CameraWarp& warp : MakeCameraWarps(camera, both)) {
+      warps.push_back(std::make_shared<const CameraWarp>(std::move(warp)));
+    }
   }
-  warps.push_back(std::make_shared<const CameraWarp>(MakeCameraWarp(camera, supersampling)));
-  return warps.back();
+  return {find(supersampling), find(1)};
 }
 
 // What a camera model needs, computed on its first photo.
@@ -91,8 +100,8 @@ struct Renderer::Impl {
     for (const auto& setup : setups) {
       if (SameCamera(setup.warp->camera, camera)) return setup;
     }
-    setups.push_back({SharedCameraWarp(camera, options.supersampling), SharedCameraWarp(camera, 1),
-                      SensorEffects(options, camera.width, camera.height)});
+    const auto [warp, one_warp] = SharedCameraWarps(camera, options.supersampling);
+    setups.push_back({warp, one_warp, SensorEffects(options, camera.width, camera.height)});
     return setups.back();
   }
 };
