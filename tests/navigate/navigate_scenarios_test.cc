@@ -61,7 +61,7 @@ void ExpectTheRunReachesTheGoal(const ScenarioRun& run, const nlohmann::json& r)
   EXPECT_TRUE(fs::exists(run.out() / r["picture"].get<std::string>()));
 }
 
-TEST(NavigateScenarios, ThesisArenaInThesisTest1sMapVariableAdvanceReachesTheGoal) {
+TEST(NavigateScenarios, ThesisArenaInThesisTest1sMapBothAdvancesReachEveryWaypoint) {
   const ScenarioRun run("navigate-thesis");
   ASSERT_TRUE(run.report().contains("runs")) << run.output();
   ASSERT_EQ(run.report()["runs"].size(), 2u);
