@@ -76,7 +76,7 @@ std::optional<Eigen::Matrix3d> EstimateHomography(const std::vector<Eigen::Vecto
   }
   const Eigen::LDLT<Eigen::Matrix<double, 8, 8>, Eigen::Lower> ldlt(ata);
   // Degenerate (collinear points, fewer than four distinct): a pivot vanishes.
-  const Eigen::VectorXd pivots = ldlt.vectorD().cwiseAbs();
+  const Eigen::Matrix<double, 8, 1> pivots = ldlt.vectorD().cwiseAbs();
   if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-10 * pivots.maxCoeff())) {
     return std::nullopt;
   }
