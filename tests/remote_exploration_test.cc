@@ -25,9 +25,10 @@ const fs::path kSource = OTSLAM_SOURCE_DIR;
 const fs::path kScenario = kSource / "scenarios/thesis-test1.yaml";
 
 // robotd on free ports (0: the kernel picks), as a child process; its first line names them.
+// Its log, with every line it served in order (-vv), goes to `log`.
 class Robotd {
  public:
-  Robotd() {
+  explicit Robotd(const fs::path& log) {
     int out[2];
     if (pipe(out) != 0) return;
     pid_ = fork();
@@ -35,7 +36,8 @@ class Robotd {
       dup2(out[1], STDOUT_FILENO);
       close(out[0]);
       close(out[1]);
-      execl(OTSLAM_BINARY, OTSLAM_BINARY, "robotd", "--backend", "sim", "--config",
+      if (std::FILE* trace = std::fopen(log.c_str(), "w")) dup2(fileno(trace), STDERR_FILENO);
+      execl(OTSLAM_BINARY, OTSLAM_BINARY, "-vv", "robotd", "--backend", "sim", "--config",
             kScenario.c_str(), "--control-port", "0", "--vision-port", "0", "--max-rate", "0",
             static_cast<char*>(nullptr));
       _exit(127);
@@ -87,18 +89,25 @@ TEST(RemoteExploration, TheWholeRunGivesTheInProcessMap) {
   const fs::path scratch =
       fs::temp_directory_path() / ("otslam_remote_exploration_" + std::to_string(getpid()));
   fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  // Kept with the outputs when the test fails: what each side did, in order.
+  auto keep_log = [&](const char* name, const std::string& text) {
+    std::ofstream(scratch / name) << text;
+  };
   {
-    Robotd robotd;
+    Robotd robotd(scratch / "robotd.log");
     ASSERT_GT(robotd.control_port(), 0) << "robotd did not say its ports";
     const auto remote =
-        RunOtslam("run " + kScenario.string() + " --backend remote --robot " +
+        RunOtslam("-v run " + kScenario.string() + " --backend remote --robot " +
                   "127.0.0.1 --control-port " + std::to_string(robotd.control_port()) +
                   " --vision-port " + std::to_string(robotd.vision_port()) +
                   " --no-progress --out " + (scratch / "remote").string());
+    keep_log("remote.log", remote.output);
     ASSERT_TRUE(fs::exists(scratch / "remote/map.json")) << remote.output;
   }
-  const auto local = RunOtslam("run " + kScenario.string() + " --no-progress --out " +
+  const auto local = RunOtslam("-v run " + kScenario.string() + " --no-progress --out " +
                                (scratch / "local").string());
+  keep_log("local.log", local.output);
   ASSERT_TRUE(fs::exists(scratch / "local/map.json")) << local.output;
 
   std::ifstream remote_tsv(scratch / "remote/detections.tsv"),

@@ -201,6 +201,9 @@ bool RobotServer::Answer(Client& client) {
                                   ? TooLong()
                                   : session_.Handle(client.channel, line, &quit);
     ++served_;
+    // The order in which the two channels' lines were served, for tracing a run (-vv).
+    LOG_DEBUG("robotd: " << ChannelName(client.channel) << " '" << line.substr(0, 60) << "' -> '"
+                         << reply.substr(0, std::min<size_t>(reply.find('\n'), 80)) << "'");
     if (!client.connection.Send(reply).ok() || quit) return false;
   }
 }
