@@ -1,7 +1,7 @@
 # Read by cpack (CPACK_PROJECT_CONFIG_FILE): sets the package's Depends from dpkg-shlibdeps on
-# the built program, so it names exactly the Debian runtime library packages (and minimum
-# versions) the binary links. Native builds use the host's dpkg database; cross builds give
-# dpkg-shlibdeps the sysroot as a package build tree (-S), whose DEBIAN/symbols and
+# the built program and its plugin modules, so it names exactly the Debian runtime library
+# packages (and minimum versions) they link. Native builds use the host's dpkg database; cross
+# builds give dpkg-shlibdeps the sysroot as a package build tree (-S), whose DEBIAN/symbols and
 # DEBIAN/shlibs tools/cross/make-sysroot.sh collected from the target's packages.
 if(NOT CPACK_GENERATOR STREQUAL "DEB")
   return()
@@ -18,7 +18,7 @@ if(CPACK_OTSLAM_SYSROOT)
        DEB_HOST_ARCH=${CPACK_DEBIAN_PACKAGE_ARCHITECTURE})
   list(APPEND command -S${CPACK_OTSLAM_SYSROOT})
 endif()
-execute_process(COMMAND ${command} ${CPACK_OTSLAM_PROGRAM}
+execute_process(COMMAND ${command} ${CPACK_OTSLAM_PROGRAM} ${CPACK_OTSLAM_MODULES}
                 WORKING_DIRECTORY ${work} OUTPUT_VARIABLE out ERROR_VARIABLE err
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "shlibs:Depends=([^\n]+)")

@@ -71,3 +71,24 @@ function(otslam_test name)
                          PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
   endif()
 endfunction()
+
+# otslam_module(NAME FOR TARGET SOURCES ... LINK ...)
+# A plugin module libotslam_NAME.so (core/util/plugin.h), loaded by the program only when a
+# command needs it: for libraries whose loading would slow down every run (OpenCV's image
+# codecs and video I/O bring about 190 shared libraries). Built into the build tree's lib/otslam,
+# installed into lib/otslam; TARGET, the library that loads it, depends on it, so whatever links
+# TARGET has it built.
+set(OTSLAM_MODULE_DIR ${PROJECT_BINARY_DIR}/lib/otslam)
+function(otslam_module name)
+  cmake_parse_arguments(ARG "" "FOR" "SOURCES;LINK" ${ARGN})
+  set(target otslam_${name})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARG_LINK})
+  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${OTSLAM_MODULE_DIR}
+                                             CXX_VISIBILITY_PRESET hidden)
+  otslam_warnings(${target})
+  install(TARGETS ${target} LIBRARY DESTINATION lib/otslam)
+  set_property(GLOBAL APPEND PROPERTY OTSLAM_MODULES ${OTSLAM_MODULE_DIR}/lib${target}.so)
+  add_dependencies(${ARG_FOR} ${target})
+endfunction()

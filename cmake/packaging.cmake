@@ -46,6 +46,7 @@ endif()
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 # Read at cpack time by cmake/deb_depends.cmake.
 set(CPACK_OTSLAM_PROGRAM ${PROJECT_BINARY_DIR}/tools/otslam)
+get_property(CPACK_OTSLAM_MODULES GLOBAL PROPERTY OTSLAM_MODULES)  # lib/otslam's plugins
 set(CPACK_OTSLAM_SYSROOT "${CMAKE_SYSROOT}")
 set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/cmake/deb_depends.cmake)
 include(CPack)

@@ -16,6 +16,14 @@ add_test(NAME dependency_rule
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/core_links.txt)
 
+# What the program loads at start: OpenCV's image codecs and video I/O (about 190 shared
+# libraries, a fifth of a whole simulated run) only as modules, when a command needs them
+# (core/util/plugin.h). ldd runs the target's loader: native builds only.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME startup_libraries
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh $<TARGET_FILE:otslam>)
+endif()
+
 # Printing and calibration commands, end to end.
 otslam_test(cli_markers_calibrate_test SOURCES cli_markers_calibrate_test.cc
             LINK otslam_chessboard_photos opencv_imgcodecs)

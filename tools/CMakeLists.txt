@@ -36,7 +36,6 @@ if(TARGET otslam_sim)
   target_link_libraries(otslam PRIVATE otslam_sim)
   target_compile_definitions(otslam PRIVATE OTSLAM_HAVE_SIM=1)
   target_sources(otslam PRIVATE otslam/cmd_render.cc)
-  target_link_libraries(otslam PRIVATE opencv_imgcodecs)
 endif()
 
 # Raspberry Pi and remote backends.

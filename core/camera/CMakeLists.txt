@@ -1,5 +1,4 @@
 target_sources(otslam_core PRIVATE camera_model.cc calibration.cc)
-target_link_libraries(otslam_core PRIVATE opencv_imgcodecs)
 otslam_test(core_camera_test SOURCES camera_model_test.cc LINK otslam_core)
 
 # Rendered chessboard photos through a known camera, for the calibration tests (here and in

@@ -7,9 +7,10 @@
 #include <cmath>
 #include <map>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // cv::IMREAD_GRAYSCALE
 #include <opencv2/imgproc.hpp>
 
+#include "core/io/image_file.h"
 #include "core/util/log.h"
 
 namespace otslam::camera {
@@ -151,7 +152,7 @@ CalibrationResult CalibrateFromPhotos(const std::vector<std::filesystem::path>& 
       photo.reason = std::filesystem::exists(files[i], ec) ? "not a file" : "no such file";
       continue;
     }
-    const cv::Mat grey = cv::imread(files[i].string(), cv::IMREAD_GRAYSCALE);
+    const cv::Mat grey = io::ReadImage(files[i], cv::IMREAD_GRAYSCALE);
     if (grey.empty()) {
       photo.status = PhotoStatus::kUnreadable;
       photo.reason = "not an image OpenCV can read";

@@ -9,9 +9,11 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/io/atomic_file.h"
+#include "core/io/png.h"
 
 namespace otslam::map {
 
@@ -354,10 +356,15 @@ void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
     cairo_surface_t* surface =
         cairo_image_surface_create(CAIRO_FORMAT_RGB24, plot.width(), plot.height());
     paint(surface);
-    std::string bytes;
-    cairo_surface_write_to_png_stream(surface, AppendToString, &bytes);
+    cairo_surface_flush(surface);
+    // RGB24 is 32-bit native-endian xRGB: B, G, R, unused in memory. Encoded by libpng at its
+    // fast level (cairo's own PNG writer has no level: a tenth of a run went into compressing).
+    const cv::Mat bgrx(plot.height(), plot.width(), CV_8UC4, cairo_image_surface_get_data(surface),
+                       static_cast<size_t>(cairo_image_surface_get_stride(surface)));
+    cv::Mat bgr;
+    cv::cvtColor(bgrx, bgr, cv::COLOR_BGRA2BGR);
     cairo_surface_destroy(surface);
-    io::WriteFileAtomically(png, bytes);
+    io::WriteFileAtomically(png, io::EncodePng(bgr, io::kPngFast));
   }
   if (!svg.empty()) {
     std::string bytes;

@@ -8,11 +8,11 @@
 #include <cassert>
 #include <cctype>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
+#include "core/io/png.h"
 
 namespace otslam::print {
 namespace {
@@ -177,10 +177,8 @@ cv::Mat RasterisePage(const Page& page, double dots_per_inch) {
 void WritePage(const Page& page, PageFormat format, const std::filesystem::path& file,
                double png_dots_per_inch) {
   if (format == PageFormat::kPng) {
-    std::vector<uchar> png;
-    cv::imencode(".png", RasterisePage(page, png_dots_per_inch), png);
-    io::WriteFileAtomically(
-        file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    io::WriteFileAtomically(file,
+                            io::EncodePng(RasterisePage(page, png_dots_per_inch), io::kPngSmall));
     return;
   }
   io::WriteFileAtomically(file, VectorDocument(page, format));

@@ -14,7 +14,11 @@ otslam_library(otslam_pi
     video_capture_camera.cc pi_robot.cc
   PUBLIC_LINK otslam_hal otslam_core
   PRIVATE_LINK PkgConfig::GPIODCXX PkgConfig::GPIOD PkgConfig::LIBCAMERA opencv_imgproc
-               opencv_videoio Threads::Threads)
+               Threads::Threads)
+# OpenCV's video I/O (GStreamer, FFmpeg: some 140 shared libraries) in a module of its own,
+# loaded when a USB camera is opened (video_capture_api.h).
+otslam_module(video_capture FOR otslam_pi SOURCES video_capture_module.cc
+              LINK opencv_videoio opencv_core)
 
 if(OTSLAM_BUILD_TESTS)
   otslam_library(otslam_pi_fakes SOURCES testing/fake_gpio.cc testing/fake_pi.cc PUBLIC_LINK otslam_pi)

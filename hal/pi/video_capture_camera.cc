@@ -1,23 +1,28 @@
-// OpenCV VideoCapture as a hal::Camera (declared in cameras.h).
-#include <opencv2/core/utils/logger.hpp>
+// A V4L2 camera as a hal::Camera (declared in cameras.h), through OpenCV's VideoCapture in the
+// module libotslam_video_capture.so (video_capture_api.h), loaded when the first one is opened.
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
+#include "core/util/plugin.h"
 #include "hal/pi/cameras.h"
+#include "hal/pi/video_capture_api.h"
 
 namespace otslam::pi {
 namespace {
 
 class VideoCaptureCamera : public hal::Camera {
  public:
-  VideoCaptureCamera(cv::VideoCapture capture, const CameraConfig& config, hal::Clock& clock)
-      : capture_(std::move(capture)), config_(config), clock_(clock) {}
+  VideoCaptureCamera(const VideoCaptureApi& api, void* capture, const CameraConfig& config,
+                     hal::Clock& clock)
+      : api_(api), capture_(capture), config_(config), clock_(clock) {}
+  ~VideoCaptureCamera() override { api_.close(capture_); }
+  VideoCaptureCamera(const VideoCaptureCamera&) = delete;
+  VideoCaptureCamera& operator=(const VideoCaptureCamera&) = delete;
 
   hal::Result<hal::Photo> Capture() override {
     cv::Mat frame;
     // V4L2 keeps a few frames queued: drop the stale ones so the photo is of now.
     for (int i = 0; i <= config_.flush_frames; ++i) {
-      if (!capture_.read(frame) || frame.empty()) {
+      if (!api_.read(capture_, &frame)) {
         return hal::Status(
             hal::StatusCode::kDeviceError,
             "video capture /dev/video" + std::to_string(config_.device) + ": no frame");
@@ -35,7 +40,8 @@ class VideoCaptureCamera : public hal::Camera {
   }
 
  private:
-  cv::VideoCapture capture_;
+  const VideoCaptureApi& api_;
+  void* capture_;
   const CameraConfig config_;
   hal::Clock& clock_;
   int count_ = 0;
@@ -45,31 +51,19 @@ class VideoCaptureCamera : public hal::Camera {
 
 hal::Result<std::unique_ptr<hal::Camera>> OpenVideoCaptureCamera(const CameraConfig& config,
                                                                  hal::Clock& clock) {
-  // A missing device is our error to report, not OpenCV's warning on the terminal.
-  const auto log_level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  cv::VideoCapture capture(config.device, cv::CAP_V4L2);
-  cv::utils::logging::setLogLevel(log_level);
-  if (!capture.isOpened()) {
-    return hal::Status(hal::StatusCode::kUnavailable,
-                       "no video capture device /dev/video" + std::to_string(config.device));
+  const VideoCaptureApi* api = nullptr;
+  try {
+    api = static_cast<const VideoCaptureApi*>(util::PluginApi("video_capture"));
+  } catch (const std::runtime_error& e) {
+    return hal::Status(hal::StatusCode::kUnavailable, e.what());
   }
-  capture.set(cv::CAP_PROP_FRAME_WIDTH, config.width);
-  capture.set(cv::CAP_PROP_FRAME_HEIGHT, config.height);
-  if (config.exposure > hal::Duration::zero()) {
-    capture.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: 1 = manual
-    // V4L2's exposure_absolute is in units of 100 us.
-    capture.set(cv::CAP_PROP_EXPOSURE, hal::ToSeconds(config.exposure) * 1e4);
-  }
-  const int width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
-  const int height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
-  if (width != config.width || height != config.height) {
-    return hal::Status(hal::StatusCode::kUnavailable,
-                       "/dev/video" + std::to_string(config.device) + " gives " +
-                           std::to_string(width) + "x" + std::to_string(height) + ", not " +
-                           std::to_string(config.width) + "x" + std::to_string(config.height));
-  }
+  std::string error;
+  void* capture = api->open(
+      config.device, config.width, config.height,
+      config.exposure > hal::Duration::zero() ? hal::ToSeconds(config.exposure) : 0.0, &error);
+  if (!capture) return hal::Status(hal::StatusCode::kUnavailable, error);
   return std::unique_ptr<hal::Camera>(
-      std::make_unique<VideoCaptureCamera>(std::move(capture), config, clock));
+      std::make_unique<VideoCaptureCamera>(*api, capture, config, clock));
 }
 
 }  // namespace otslam::pi

@@ -4,8 +4,7 @@
 # backend with its fake GPIO and on the simulator.
 otslam_library(otslam_remote
   SOURCES protocol.cc socket.cc robot_session.cc robot_server.cc remote_robot.cc
-  PUBLIC_LINK otslam_hal otslam_core
-  PRIVATE_LINK opencv_imgcodecs)
+  PUBLIC_LINK otslam_hal otslam_core)
 
 if(OTSLAM_BUILD_TESTS)
   otslam_test(remote_test

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "core/io/png.h"
 #include "hal/remote/protocol.h"
 
 namespace otslam::remote {
@@ -181,9 +181,7 @@ std::string RobotSession::Photo(const std::vector<std::string_view>& words) {
   const cv::Mat& image = photo->image;
   std::string bytes;
   if (encoding == "png") {
-    std::vector<uint8_t> png;
-    cv::imencode(".png", image, png);
-    bytes.assign(png.begin(), png.end());
+    bytes = io::EncodePng(image);
   } else {
     const cv::Mat packed = image.isContinuous() ? image : image.clone();
     bytes.assign(reinterpret_cast<const char*>(packed.data), packed.total() * packed.elemSize());

@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // cv::IMREAD_GRAYSCALE
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <stdexcept>
 
 #include "core/camera/camera_model.h"
+#include "core/io/image_file.h"
 #include "core/io/input_error.h"
 #include "core/markers/detector.h"
 #include "core/util/log.h"
@@ -137,7 +138,7 @@ int RunDetect(const DetectArgs& args) {
     if (!std::filesystem::is_regular_file(file, error)) {
       throw io::InputError(file, 0, "", "no such file");
     }
-    const cv::Mat grey = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    const cv::Mat grey = io::ReadImage(file, cv::IMREAD_GRAYSCALE);
     if (grey.empty()) {
       throw io::InputError(file, 0, "",
                            "cannot read the image (missing, or not a format OpenCV reads)");
@@ -178,7 +179,7 @@ int RunDetect(const DetectArgs& args) {
     }
     if (args.draw) {
       const std::string path = DrawPath(*args.draw, i, args.images.size());
-      if (!cv::imwrite(path, Draw(grey, found, camera, options))) {
+      if (!io::WriteImage(path, Draw(grey, found, camera, options))) {
         std::fprintf(stderr, "otslam detect: cannot write %s\n", path.c_str());
         return kExitBadInput;
       }

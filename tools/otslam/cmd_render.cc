@@ -2,12 +2,12 @@
 // world's ground truth from above. The renderer on its own, to look at what the robot will see.
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <sstream>
 
 #include "core/camera/camera_model.h"
 #include "core/io/atomic_file.h"
+#include "core/io/png.h"
 #include "sim/camera_mount.h"
 #include "sim/renderer.h"
 #include "sim/robot_model.h"
@@ -40,10 +40,7 @@ bool ParsePose(const std::string& text, geometry::Pose2* pose) {
 }
 
 void WritePng(const std::string& file, const cv::Mat& image) {
-  std::vector<unsigned char> png;
-  cv::imencode(".png", image, png);
-  io::WriteFileAtomically(file,
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  io::WriteFileAtomically(file, io::EncodePng(image));
 }
 
 int Run(const RenderArgs& args) {
