@@ -79,8 +79,30 @@ double ValueNoise(double x, double y, std::uint64_t seed) {
   const double fx = std::floor(x), fy = std::floor(y);
   const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
   const double u = Fade(x - fx), v = Fade(y - fy);
-  const double a = Hash(i, j, seed), b = Hash(i + 1, j, seed);
-  const double c = Hash(i, j + 1, seed), d = Hash(i + 1, j + 1, seed);
+  // The four corners' hashes are most of a texture's baking (12 of splitmix's rounds per octave),
+  // and neighbouring texels mostly fall in the same lattice cell: each cell's corners are kept in
+  // a small cache, indexed by the cell and the seed, so they are hashed once per cell and stream
+  // of noise instead of once per texel. The values are the same either way.
+  struct Cell {
+    std::int64_t i = 0, j = 0;
+    std::uint64_t seed = 0;
+    bool filled = false;
+    double corners[4];
+  };
+  thread_local Cell cache[256];
+  const std::uint64_t key = static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ull +
+                            static_cast<std::uint64_t>(j) * 0xc2b2ae3d27d4eb4full +
+                            seed * 0x165667b19e3779f9ull;
+  Cell& cell = cache[key >> 56];  // the multiplicative hash's top 8 bits
+  if (!cell.filled || cell.i != i || cell.j != j || cell.seed != seed) {
+    cell = {
+        i,
+        j,
+        seed,
+        true,
+        {Hash(i, j, seed), Hash(i + 1, j, seed), Hash(i, j + 1, seed), Hash(i + 1, j + 1, seed)}};
+  }
+  const double a = cell.corners[0], b = cell.corners[1], c = cell.corners[2], d = cell.corners[3];
   return (a + (b - a) * u) * (1.0 - v) + (c + (d - c) * u) * v;
 }
 
