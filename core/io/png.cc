@@ -19,13 +19,16 @@ void Flush(png_structp) {}
 
 // libpng reports errors by longjmp to here: no C++ object with a destructor lives in this frame.
 bool Write(png_structp png, png_infop info, const cv::Mat& image, int colour_type,
-           int compression_level, png_bytep* rows, std::string* bytes) {
+           PngCompression compression, png_bytep* rows, std::string* bytes) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, bytes, Append, Flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols),
                static_cast<png_uint_32>(image.rows), image.depth() == CV_16U ? 16 : 8, colour_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, compression_level);
+  if (compression == PngCompression::kFast) {
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  }
   png_write_info(png, info);
   if (image.channels() >= 3) png_set_bgr(png);
   if (image.depth() == CV_16U) png_set_swap(png);  // PNG is big-endian, cv::Mat native
@@ -36,8 +39,8 @@ bool Write(png_structp png, png_infop info, const cv::Mat& image, int colour_typ
 
 }  // namespace
 
-std::string EncodePng(const cv::Mat& image, int compression_level) {
-  assert(!image.empty() && compression_level >= 0 && compression_level <= 9);
+std::string EncodePng(const cv::Mat& image, PngCompression compression) {
+  assert(!image.empty());
   int colour_type = PNG_COLOR_TYPE_GRAY;
   switch (image.type()) {
     case CV_8UC1:
@@ -58,7 +61,7 @@ std::string EncodePng(const cv::Mat& image, int compression_level) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   const bool written =
-      info && Write(png, info, image, colour_type, compression_level, rows.data(), &bytes);
+      info && Write(png, info, image, colour_type, compression, rows.data(), &bytes);
   png_destroy_write_struct(&png, &info);
   if (!written) throw std::runtime_error("PNG encoding failed (out of memory?)");
   return bytes;

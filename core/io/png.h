@@ -10,13 +10,14 @@
 
 namespace otslam::io {
 
-// zlib's levels: 1 is about three times faster than 6 (libpng's default) on our pictures and
-// makes files a fifth to a half larger; the pixels are the same at every level.
-constexpr int kPngFast = 1;
-constexpr int kPngSmall = 6;
+// The pixels are the same either way. kFast: zlib level 1 and each row filtered against the one
+// above; kSmall: libpng's defaults (zlib level 6, the best of five filters chosen per row). On a
+// 1200x1280 map picture kFast takes a third of kSmall's time (a photo: an eighth) for files a
+// quarter larger.
+enum class PngCompression { kFast, kSmall };
 
 // The PNG file's bytes for an 8-bit grey (CV_8UC1), BGR (CV_8UC3) or BGRA (CV_8UC4) image, or
-// a 16-bit grey one (CV_16UC1). Precondition: one of those types, not empty, level 0..9.
-std::string EncodePng(const cv::Mat& image, int compression_level = kPngFast);
+// a 16-bit grey one (CV_16UC1). Precondition: one of those types, not empty.
+std::string EncodePng(const cv::Mat& image, PngCompression compression = PngCompression::kFast);
 
 }  // namespace otslam::io

@@ -357,14 +357,14 @@ void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
         cairo_image_surface_create(CAIRO_FORMAT_RGB24, plot.width(), plot.height());
     paint(surface);
     cairo_surface_flush(surface);
-    // RGB24 is 32-bit native-endian xRGB: B, G, R, unused in memory. Encoded by libpng at its
-    // fast level (cairo's own PNG writer has no level: a tenth of a run went into compressing).
+    // RGB24 is 32-bit native-endian xRGB: B, G, R, unused in memory. Encoded fast (cairo's own
+    // PNG writer has no choice: a tenth of a simulated run went into compressing pictures).
     const cv::Mat bgrx(plot.height(), plot.width(), CV_8UC4, cairo_image_surface_get_data(surface),
                        static_cast<size_t>(cairo_image_surface_get_stride(surface)));
     cv::Mat bgr;
     cv::cvtColor(bgrx, bgr, cv::COLOR_BGRA2BGR);
     cairo_surface_destroy(surface);
-    io::WriteFileAtomically(png, io::EncodePng(bgr, io::kPngFast));
+    io::WriteFileAtomically(png, io::EncodePng(bgr, io::PngCompression::kFast));
   }
   if (!svg.empty()) {
     std::string bytes;

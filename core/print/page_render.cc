@@ -177,8 +177,8 @@ cv::Mat RasterisePage(const Page& page, double dots_per_inch) {
 void WritePage(const Page& page, PageFormat format, const std::filesystem::path& file,
                double png_dots_per_inch) {
   if (format == PageFormat::kPng) {
-    io::WriteFileAtomically(file,
-                            io::EncodePng(RasterisePage(page, png_dots_per_inch), io::kPngSmall));
+    io::WriteFileAtomically(
+        file, io::EncodePng(RasterisePage(page, png_dots_per_inch), io::PngCompression::kSmall));
     return;
   }
   io::WriteFileAtomically(file, VectorDocument(page, format));
