@@ -1,5 +1,7 @@
 // otslam: the one program users run. Parses the command line, sets the log level, runs the
 // chosen subcommand and maps every outcome to the documented exit codes.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -76,4 +78,12 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace otslam::cli
 
-int main(int argc, char** argv) { return otslam::cli::Main(argc, argv); }
+int main(int argc, char** argv) {
+  // Freed memory stays with the process for the next allocation: a simulated run allocates and
+  // frees photo-sized buffers (hundreds of kilobytes to megabytes) at every photo, which glibc
+  // otherwise maps and unmaps afresh, and the page faults of touching them again were a tenth of
+  // a thesis-test1 run's CPU time. The run's peak memory is the same.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  return otslam::cli::Main(argc, argv);
+}
