@@ -126,8 +126,8 @@ GlScene::~GlScene() {
 namespace {
 
 // A framebuffer with a colour and a depth renderbuffer of `samples` samples per pixel. Grey
-// scenes are drawn into one channel: llvmpipe then writes a quarter of the bytes and the read
-// back copies them as they are (a fifth fewer instructions per photo than RGBA, same pixels).
+// scenes are drawn into one channel: a quarter of the memory, and the read back copies the
+// pixels as they are (a photo's CPU time the same within 2 %, the same pixels).
 void MakeFramebuffer(int width, int height, int samples, bool grey, unsigned* framebuffer,
                      unsigned* colour, unsigned* depth) {
   glGenFramebuffers(1, framebuffer);
@@ -177,19 +177,19 @@ Eigen::Vector3d GlScene::Shade(const Eigen::Vector3d& albedo_rgb, const Eigen::V
 
 namespace {
 
-// Fills texture `id` with an 8-bit grey or RGB image, mipmapped (trilinear) and anisotropically
-// filtered up to `anisotropy` samples (1: off). Stored as RGBA either way: llvmpipe samples
-// four 8-bit channels on its fast path, and a grey photo took a sixth fewer instructions than
-// from one-channel (luminance) textures, for the same pixels.
+// Fills texture `id` with an 8-bit grey (luminance: a quarter of RGBA's bytes) or RGB image,
+// mipmapped (trilinear) and anisotropically filtered up to `anisotropy` samples (1: off). Stored
+// as RGBA, llvmpipe runs a sixth fewer instructions per photo under valgrind (its AVX2 code) but
+// takes the same CPU time here (AVX-512), and the set-up takes longer.
 void UploadTexture(unsigned id, const cv::Mat& image, float anisotropy) {
   assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
   assert(image.isContinuous());
   glBindTexture(GL_TEXTURE_2D, id);
   if (image.channels() == 1) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.cols, image.rows, 0, GL_LUMINANCE,
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, image.cols, image.rows, 0, GL_LUMINANCE,
                  GL_UNSIGNED_BYTE, image.data);
   } else {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
                  image.data);
   }
   glGenerateMipmap(GL_TEXTURE_2D);
