@@ -59,8 +59,12 @@ turn:
 
 # Matching a detection to a recent localised photo's markers (chaining, eq. 3.5-3.6; any of the
 # last chain_photos, those anchored on a marker fix first) and to the origin (eq. 3.4), by the
-# predicted global position and, loosely, heading. Ours: the thesis does not say.
-localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8}
+# predicted global position and, loosely, heading. Ours: the thesis does not say. Ours, off
+# here (the thesis arena's 20-seed sweep is worse with it): against_map localises against the
+# whole map (core/localise/map_fix.h); origin_max_range_m (here unlimited) takes the origin
+# only from near. scenarios/l-room-loop.yaml turns both on.
+localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8,
+           against_map: false}
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
 # the path since the origin was chosen encloses at least loop_min_area_m2); budgets.

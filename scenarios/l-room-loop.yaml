@@ -12,9 +12,15 @@ sim:
   start: {x: 0.35, y: 0.30, yaw_deg: 0}
   battery: nominal
   seed: 1
+# The thesis's exploration (scenarios/explore-thesis.yaml: the keys left out keep the thesis's
+# values) with ours for the larger room: localise against the whole map built so far, fused
+# with dead reckoning (core/localise/map_fix.h), and take the origin only from within 2 m.
 mission:
   type: explore
-  config: explore-thesis.yaml
+  explore:
+    camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
+    localise: {against_map: true, origin_max_range_m: 2.0}
+    end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600}
 expect:
   completed: true
   no_collision: true

@@ -115,12 +115,11 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // the corner: a sighting of one fits the other a quarter turn away. Localisation must not take
 // it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
 // 3.1 m trajectory error, 27 of 29 markers misplaced).
-// Disabled: it holds on 2 of seeds 1-6 (2 and 3; 4 misses at 0.251 m, 1 maps 3 spurious
-// markers, 5 and 6 collide once and twice). After an evasion at a corner and orientation
-// adjusts, the next photo may find no chain to a recent photo within the gates; from there on
-// every pose is chained to dead-reckoned ones (nothing re-anchors the robot but the origin), the
-// drift grows and markers are placed as new ones (seed 1 before the adjusts were dead-reckoned
-// with their measured turn: ATE 0.30 m, 9 spurious markers). README, "Scenario runs".
+// Disabled: seed 1 (the scenario's) touches box b1 once (0.04 m/s, the loop's west leg) and its
+// joint map is 2.3 / 8.3 cm. The scenario now localises against the whole map and takes its
+// origin from within 2 m (scenarios/l-room-loop.yaml); over seeds 1-10 (README, "Scenario
+// runs") the estimate follows the truth far better than before, but the joint BA misplaces
+// some maps that were built well, and a few seeds still lose their way. README, "Scenario runs".
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());

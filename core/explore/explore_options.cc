@@ -24,6 +24,10 @@ bool ExploreOptions::IsValid(std::string* error) const {
     *error = "motion table: " + why;
     return false;
   }
+  if (!map_fix.IsValid(&why)) {
+    *error = "localise: " + why;
+    return false;
+  }
   return Check(camera_mount.height_m > 0.0, "camera_mount.height_m must be positive", error) &&
          Check(reference.tie_rad >= 0.0, "reference.tie_deg must not be negative", error) &&
          Check(orientation_deadband_rad > 0.0 && orientation_turn_s > 0.0,
@@ -45,6 +49,9 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(heading_gate_rad > 0.0 && heading_gate_rad <= M_PI,
                "localise.heading_gate_deg must be in (0, 180]", error) &&
          Check(chain_photos >= 1, "localise.chain_photos must be at least 1", error) &&
+         Check(advance_sd_per_m >= 0.0 && turn_sd_fraction >= 0.0 && evasion_yaw_sd_rad >= 0.0 &&
+                   evasion_position_sd_m >= 0.0,
+               "localise: dead reckoning's sigmas must not be negative", error) &&
          Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0,
                "end needs loop_evasions >= 1, max_photos >= 1 and max_seconds > 0", error);
 }
@@ -122,12 +129,22 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     if (auto t = f->Optional("table_deg")) o.turn_table = ReadMotionTable(*t, kDeg);
   }
   if (auto f = config.Optional("localise")) {
-    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos"});
+    f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos",
+                       "against_map", "map_max_gate_m", "origin_max_range_m", "advance_sd_per_m",
+                       "turn_sd_fraction", "evasion_yaw_sd_deg", "evasion_position_sd_m"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
     if (auto gate = f->Optional("heading_gate_deg"))
       o.heading_gate_rad = gate->Number(1, 180) * kDeg;
     if (auto n = f->Optional("chain_photos")) o.chain_photos = n->Integer(1, 100);
+    o.against_map = f->BoolOr("against_map", o.against_map);
+    o.origin_max_range_m = f->PositiveNumberOr("origin_max_range_m", o.origin_max_range_m);
+    o.map_fix.max_gate_m = f->PositiveNumberOr("map_max_gate_m", o.map_fix.max_gate_m);
+    o.advance_sd_per_m = f->NonNegativeNumberOr("advance_sd_per_m", o.advance_sd_per_m);
+    o.turn_sd_fraction = f->NonNegativeNumberOr("turn_sd_fraction", o.turn_sd_fraction);
+    o.evasion_yaw_sd_rad = DegreesOr(*f, "evasion_yaw_sd_deg", o.evasion_yaw_sd_rad);
+    o.evasion_position_sd_m =
+        f->NonNegativeNumberOr("evasion_position_sd_m", o.evasion_position_sd_m);
   }
   if (auto f = config.Optional("end")) {
     f->ExpectOnlyKeys({"loop_evasions", "loop_min_area_m2", "max_photos", "max_seconds"});

@@ -3,11 +3,13 @@
 // scenarios/explore-thesis.yaml for the full list with units and sources.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "core/explore/motion_table.h"
 #include "core/io/yaml_fields.h"
 #include "core/localise/localise.h"
+#include "core/localise/map_fix.h"
 
 namespace otslam::explore {
 
@@ -82,6 +84,11 @@ struct ExploreOptions {
   // (timed turns vary by a few degrees, evasions by up to about 20) but rejects the corner
   // confusion: two wall markers the same distance from a corner put the robot at nearly the
   // same place, a quarter turn apart.
+  // Ours: the map's origin is the first reference marker seen from no farther than this; a
+  // marker's facing is read to a degree or so at 2 m but 3-4 degrees at 3.5 m, and the origin's
+  // error turns the whole map (the L-shaped room's 4 m arm: the first pose 22 cm off). Photos
+  // before it are not localised. The thesis takes the first reference, however far.
+  double origin_max_range_m = std::numeric_limits<double>::infinity();
   double match_gate_m = 0.15;
   double origin_gate_m = 0.25;
   double heading_gate_rad = 45.0 * M_PI / 180.0;
@@ -89,6 +96,22 @@ struct ExploreOptions {
   // the last: after an evasion, the look photos before the turn share markers with the photos
   // after it, and a photo placed by dead reckoning alone is not a good base to chain from.
   int chain_photos = 8;
+  // Ours (off in the thesis's config, on in the L-shaped room's, as measured): localise
+  // against every confirmed marker of the map in view, fused with dead reckoning
+  // (localise/map_fix.h), before the origin and chaining are tried; the thesis's one-marker fixes
+  // from 2-4 m away put the robot 10-20 cm off sideways. With it, a photo of the same stop keeps
+  // the stop's pose (a fix through a panned view adds that view's facing error), and a photo
+  // that leads to an adjust is localised too (after an evasion it is often the one with near
+  // markers in view).
+  bool against_map = false;
+  localise::MapFixOptions map_fix;
+  // Dead reckoning's uncertainty (one sigma), grown by each motion, gates the map's
+  // association: metres per metre driven, the fraction of a turn in place, an evasion's
+  // heading and position.
+  double advance_sd_per_m = 0.10;
+  double turn_sd_fraction = 0.25;
+  double evasion_yaw_sd_rad = 10.0 * M_PI / 180.0;
+  double evasion_position_sd_m = 0.05;
 
   // End condition: the loop is closed when the origin is seen again after this many evasions;
   // or a budget is spent.

@@ -30,6 +30,8 @@ TEST(ExploreOptions, DefaultsAreTheThesisValues) {
   EXPECT_EQ(o.evasion_arc_s, 0.5);
   EXPECT_EQ(o.evasion_arcs, 2);
   EXPECT_EQ(o.ultrasonic_threshold_m, 0.30);
+  EXPECT_FALSE(o.against_map);  // ours, off unless a config turns it on
+  EXPECT_TRUE(std::isinf(o.origin_max_range_m));
 }
 
 TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
@@ -38,7 +40,8 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
                                                    "evasion: {distance_m: 0.4, look_pan_deg: 0}\n"
                                                    "advance: {table_m: [[0.2, 0.1], [0.4, 0.2]]}\n"
                                                    "end: {loop_evasions: 5}\n"
-                                                   "localise: {heading_gate_deg: 30}\n",
+                                                   "localise: {heading_gate_deg: 30, "
+                                                   "against_map: true, origin_max_range_m: 2}\n",
                                                    "explore.yaml"));
   EXPECT_NEAR(o.orientation_deadband_rad, 4.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.orientation_turn_s, 0.1);
@@ -49,6 +52,8 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   EXPECT_EQ(o.loop_evasions, 5);
   EXPECT_NEAR(o.heading_gate_rad, 30.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.match_gate_m, 0.15);
+  EXPECT_TRUE(o.against_map);
+  EXPECT_EQ(o.origin_max_range_m, 2.0);
 }
 
 TEST(ExploreOptions, BadFilesNameTheField) {
@@ -60,6 +65,9 @@ TEST(ExploreOptions, BadFilesNameTheField) {
   EXPECT_THAT(ErrorOf("end: {loop_evasions: 0}\n"), HasSubstr("end.loop_evasions"));
   EXPECT_THAT(ErrorOf("localise: {heading_gate_deg: 200}\n"),
               HasSubstr("localise.heading_gate_deg"));
+  EXPECT_THAT(ErrorOf("localise: {origin_max_range_m: 0}\n"),
+              HasSubstr("localise.origin_max_range_m"));
+  EXPECT_THAT(ErrorOf("localise: {map_max_gate_m: 0.05}\n"), HasSubstr("max_gate_m"));
 }
 
 }  // namespace

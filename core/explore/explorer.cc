@@ -16,6 +16,15 @@ constexpr double kDeg = 180.0 / M_PI;
 // Markers this much nearer than the reference are not on the wall ahead.
 constexpr double kSameWallDepthM = 0.15;
 
+// The uncertainty of a pose fixed on the origin's first sighting (it defines the map frame),
+// of one fixed through a single marker by eq. 3.4 or 3.5-3.6, and the least any fix claims.
+constexpr double kFirstFixPositionSdM = 0.02;
+constexpr double kFirstFixYawSdRad = 1.0 / kDeg;
+constexpr double kMarkerFixPositionSdM = 0.05;
+constexpr double kMarkerFixYawSdRad = 5.0 / kDeg;
+constexpr double kLeastPositionSdM = 0.01;
+constexpr double kLeastYawSdRad = 0.5 / kDeg;
+
 // No pixel reached `level`: the photo saw no light.
 bool IsBlack(const cv::Mat& image, int level) {
   double brightest = 0.0;
@@ -33,6 +42,8 @@ const char* PoseSourceName(PoseSource source) {
       return "origin";
     case PoseSource::kChained:
       return "chained";
+    case PoseSource::kMapped:
+      return "map";
     case PoseSource::kSameStop:
       return "same-stop";
     case PoseSource::kPredicted:
@@ -75,9 +86,14 @@ ExploreSummary Explorer::Run() {
         break;
       case State::kE:
         CheckOrientation(facts);
+        // Ours (ExploreOptions::against_map): a photo that leads to an adjust is localised too
+        // (the thesis goes back to C_a first), so that dead reckoning through the adjust starts
+        // from its fix instead of the evasion's guess.
+        if (facts.orientation_adjust && options_.against_map) Localise(photo_);
         break;
       case State::kF:
         CheckLateral(facts);
+        if (facts.lateral_adjust && options_.against_map) Localise(photo_);
         break;
       case State::kG:
         Localise(photo_);
@@ -376,41 +392,70 @@ bool Explorer::FindOrigin(PhotoRecord& photo) const {
   return found;
 }
 
-bool Explorer::FindChain(PhotoRecord& photo) const {
+bool Explorer::FindChain(PhotoRecord& photo, bool anchored) const {
   if (!predicted_base_) return false;
   // Eq. 3.5-3.6 through the marker pairing (same ID) with a recent photo that best agrees with
-  // dead reckoning; a pairing with an anchored photo first, for a chain from a predicted pose
-  // only fixes that pose's error in place.
-  for (const bool anchored : {true, false}) {
-    double best = options_.match_gate_m;
-    bool found = false;
-    for (const PhotoRecord& earlier : recent_) {
-      if (earlier.anchored != anchored) continue;
-      for (const markers::MarkerDetection& now : photo.detections) {
-        for (const markers::MarkerDetection& before : earlier.detections) {
-          if (before.id != now.id) continue;
-          const Eigen::Isometry3d candidate = localise::ChainThroughMarker(
-              earlier.T_map_camera, before.T_camera_marker, now.T_camera_marker);
-          const std::optional<double> miss = Miss(candidate, photo.pan_rad);
-          if (miss && *miss < best) {
-            best = *miss;
-            photo.T_map_camera = candidate;
-            found = true;
-          }
+  // dead reckoning, among the anchored photos or the others (Localise tries the anchored ones
+  // first, for a chain from a predicted pose only fixes that pose's error in place).
+  double best = options_.match_gate_m;
+  bool found = false;
+  for (const PhotoRecord& earlier : recent_) {
+    if (earlier.anchored != anchored) continue;
+    for (const markers::MarkerDetection& now : photo.detections) {
+      for (const markers::MarkerDetection& before : earlier.detections) {
+        if (before.id != now.id) continue;
+        const Eigen::Isometry3d candidate = localise::ChainThroughMarker(
+            earlier.T_map_camera, before.T_camera_marker, now.T_camera_marker);
+        const std::optional<double> miss = Miss(candidate, photo.pan_rad);
+        if (miss && *miss < best) {
+          best = *miss;
+          photo.T_map_camera = candidate;
+          found = true;
         }
       }
     }
-    if (found) {
-      photo.anchored = anchored;
-      return true;
-    }
   }
-  return false;
+  if (found) photo.anchored = anchored;
+  return found;
+}
+
+bool Explorer::FixOnMap(PhotoRecord& photo) const {
+  if (!options_.against_map || !known_markers_ || !predicted_base_) return false;
+  const std::vector<localise::KnownMarker> known = known_markers_();
+  if (known.empty()) return false;
+  const localise::PoseBelief prior{*predicted_base_,
+                                   std::max(predicted_position_sd_m_, kLeastPositionSdM),
+                                   std::max(predicted_yaw_sd_rad_, kLeastYawSdRad)};
+  const std::optional<localise::MapFix> fix = localise::FixAgainstMap(
+      prior, photo.detections, options_.camera_mount, photo.pan_rad, known, options_.map_fix);
+  if (!fix) return false;
+  photo.T_map_camera = localise::CameraPose(fix->belief.pose, options_.camera_mount, photo.pan_rad);
+  // The origin among the markers closes the loop as eq. 3.4 would (Localise).
+  const bool origin = std::any_of(fix->matches.begin(), fix->matches.end(),
+                                  [](const std::pair<size_t, int>& m) { return m.second == 0; });
+  photo.source = origin ? PoseSource::kOrigin : PoseSource::kMapped;
+  photo.anchored = true;
+  photo.position_sd_m = fix->belief.position_sd_m;
+  photo.yaw_sd_rad = fix->belief.yaw_sd_rad;
+  LOG_DEBUG("explore: C_g: photo " << photo.number << ": map fix on " << fix->matches.size()
+                                   << " markers, sd " << photo.position_sd_m << " m, "
+                                   << photo.yaw_sd_rad * kDeg << " deg");
+  return true;
+}
+
+void Explorer::GrowUncertainty(double turn_rad, double advance_m) {
+  predicted_yaw_sd_rad_ =
+      std::hypot(predicted_yaw_sd_rad_, options_.turn_sd_fraction * std::abs(turn_rad));
+  predicted_position_sd_m_ +=
+      std::abs(advance_m) * (options_.advance_sd_per_m + predicted_yaw_sd_rad_);
 }
 
 void Explorer::Localise(PhotoRecord& photo) {
-  if (!T_map_origin_ && photo.reference) {
-    // The first reference marker ever chosen is the map's origin.
+  const bool first_fix = !T_map_origin_;
+  if (!T_map_origin_ && photo.reference &&
+      localise::FloorDistance(photo.detections[*photo.reference].T_camera_marker) <=
+          options_.origin_max_range_m) {
+    // The first reference marker chosen near enough is the map's origin.
     T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
                                            options_.camera_mount, photo.pan_rad);
     LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
@@ -424,11 +469,34 @@ void Explorer::Localise(PhotoRecord& photo) {
       !moved_since_localised_ && !recent_.empty() && recent_.back().anchored;
   photo.source = PoseSource::kNone;
   photo.anchored = false;
-  if (FindOrigin(photo)) {
+  // Dead reckoning's uncertainty, unless a marker fix says better.
+  photo.position_sd_m = predicted_position_sd_m_;
+  photo.yaw_sd_rad = predicted_yaw_sd_rad_;
+  if (still_anchored && options_.against_map) {
+    // A robot that has not moved since an anchored photo is where that photo put it: a fix
+    // through a marker seen with the camera panned would only add that marker's pose error
+    // (2-4 degrees of facing from 2 m in a panned photo: 10-15 cm). The origin in view still
+    // closes the loop.
+    PhotoRecord probe = photo;
+    photo.source = FindOrigin(probe) ? PoseSource::kOrigin : PoseSource::kSameStop;
+    photo.T_map_camera = *PredictedCamera(photo.pan_rad);
+    photo.anchored = true;
+  } else if (FixOnMap(photo)) {
+    // The source and the uncertainty are the fix's.
+  } else if (FindOrigin(photo)) {
     photo.source = PoseSource::kOrigin;
     photo.anchored = true;
-  } else if (!still_anchored && FindChain(photo)) {
+    photo.position_sd_m = first_fix ? kFirstFixPositionSdM : kMarkerFixPositionSdM;
+    photo.yaw_sd_rad = first_fix ? kFirstFixYawSdRad : kMarkerFixYawSdRad;
+  } else if (!still_anchored && FindChain(photo, /*anchored=*/true)) {
     photo.source = PoseSource::kChained;
+    photo.position_sd_m = kMarkerFixPositionSdM;
+    photo.yaw_sd_rad = kMarkerFixYawSdRad;
+  } else if (!still_anchored && FindChain(photo, /*anchored=*/false)) {
+    // A chain from a dead-reckoned photo carries that photo's error on.
+    photo.source = PoseSource::kChained;
+    photo.position_sd_m = std::max(kMarkerFixPositionSdM, photo.position_sd_m);
+    photo.yaw_sd_rad = std::max(kMarkerFixYawSdRad, photo.yaw_sd_rad);
   } else if (predicted_base_) {
     photo.source = moved_since_localised_ ? PoseSource::kPredicted : PoseSource::kSameStop;
     photo.T_map_camera = *PredictedCamera(photo.pan_rad);
@@ -444,6 +512,8 @@ void Explorer::Localise(PhotoRecord& photo) {
     MeasureEvasion(geometry::WrapAngle(photo.base.yaw - predicted_base_->yaw));
   }
   predicted_base_ = photo.base;
+  predicted_position_sd_m_ = photo.position_sd_m;
+  predicted_yaw_sd_rad_ = photo.yaw_sd_rad;
   recent_.push_back(photo);
   if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
   moved_since_localised_ = false;
@@ -522,6 +592,7 @@ bool Explorer::OrientationAdjust() {
     const double turned =
         measured_turn_rad_.value_or(options_.turn_table.AmountFor(options_.orientation_turn_s));
     predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, orientation_turn_sign_ * turned};
+    GrowUncertainty(turned, 0.0);
   }
   return true;
 }
@@ -554,6 +625,8 @@ bool Explorer::LateralAdjust() {
     predicted_base_ =
         *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
         geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, -sign * angle};
+    GrowUncertainty(angle, options_.advance_table.AmountFor(seconds));
+    GrowUncertainty(angle, 0.0);
   }
   return true;
 }
@@ -576,6 +649,7 @@ bool Explorer::Advance() {
   if (predicted_base_) {
     predicted_base_ =
         *predicted_base_ * geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+    GrowUncertainty(0.0, options_.advance_table.AmountFor(seconds));
   }
   return true;
 }
@@ -591,6 +665,7 @@ bool Explorer::BackOff() {
   if (predicted_base_) {
     predicted_base_ =
         *predicted_base_ * geometry::Pose2{-options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+    GrowUncertainty(0.0, options_.advance_table.AmountFor(seconds));
   }
   return true;
 }
@@ -619,6 +694,11 @@ bool Explorer::Evade() {
     const Eigen::Isometry3d camera = localise::PredictAfterEvasion(
         localise::CameraPose(*predicted_base_, options_.camera_mount, 0.0), G);
     predicted_base_ = localise::BasePose(camera, options_.camera_mount, 0.0);
+    // The arcs swing the robot about a point beside it: a heading error before them moves it.
+    predicted_position_sd_m_ =
+        std::hypot(predicted_position_sd_m_ + options_.evasion_left_m * predicted_yaw_sd_rad_,
+                   options_.evasion_position_sd_m);
+    predicted_yaw_sd_rad_ = std::hypot(predicted_yaw_sd_rad_, options_.evasion_yaw_sd_rad);
   }
   LOG_INFO("explore: C_m: evasion " << evasions_ << " done");
   return true;

@@ -15,6 +15,7 @@
 #include "core/explore/loop_area.h"
 #include "core/explore/states.h"
 #include "core/geometry/pose2.h"
+#include "core/localise/map_fix.h"
 #include "core/markers/detection.h"
 #include "hal/robot.h"
 
@@ -23,8 +24,9 @@ namespace otslam::explore {
 // How a photo's camera pose was found.
 enum class PoseSource {
   kNone,       // not localised (no marker to go by, or the photo led to an adjust first)
-  kOrigin,     // the origin marker in view: eq. 3.4
+  kOrigin,     // the origin marker in view: eq. 3.4 (or a map fix the origin took part in)
   kChained,    // through a marker also seen in the previous localised photo: eq. 3.5-3.6
+  kMapped,     // ours: against the map's confirmed markers in view, fused with dead reckoning
   kSameStop,   // the robot has not moved since the last localised photo (only the pan changed)
   kPredicted,  // from the motion tables or G (eq. 3.7-3.8): no marker matched
 };
@@ -47,6 +49,9 @@ struct PhotoRecord {
   // The pose goes back to a marker fix (the origin, or a chain of markers) with no dead
   // reckoning in between; a predicted pose, and a chain from one, carry the motion's error.
   bool anchored = false;
+  // Dead reckoning's or the fix's one sigma of the robot's position and heading at the photo.
+  double position_sd_m = 0.0;
+  double yaw_sd_rad = 0.0;
   bool localised() const { return source != PoseSource::kNone; }
 };
 
@@ -67,6 +72,9 @@ class Explorer {
   // seen for the first time, which the explorer then verifies with a second photo, the camera
   // panned toward them (section 3.7.6), so that they can be confirmed.
   using PhotoSink = std::function<std::vector<size_t>(const PhotoRecord& photo)>;
+  // The map's confirmed markers as they stand, for localising against the whole map
+  // (ExploreOptions::against_map). Without one, only the origin and chaining localise.
+  using KnownMarkers = std::function<std::vector<localise::KnownMarker>()>;
 
   // Precondition: options.IsValid().
   Explorer(hal::Robot& robot, Detector detect, PhotoSink sink, ExploreOptions options);
@@ -75,6 +83,7 @@ class Explorer {
   void SetFirstPhotoNumber(int number) { next_photo_number_ = number; }
   // A resumed run keeps the saved map's origin instead of choosing one.
   void SetOrigin(const Eigen::Isometry3d& T_map_origin) { T_map_origin_ = T_map_origin; }
+  void SetKnownMarkers(KnownMarkers known) { known_markers_ = std::move(known); }
   // Observer of state changes, for progress displays and tests.
   void SetStateObserver(std::function<void(State from, State to)> observer) {
     observer_ = std::move(observer);
@@ -110,7 +119,11 @@ class Explorer {
   std::optional<Eigen::Isometry3d> PredictedCamera(double pan_rad) const;
   std::optional<double> Miss(const Eigen::Isometry3d& T_map_camera, double pan_rad) const;
   bool FindOrigin(PhotoRecord& photo) const;
-  bool FindChain(PhotoRecord& photo) const;
+  bool FindChain(PhotoRecord& photo, bool anchored) const;
+  bool FixOnMap(PhotoRecord& photo) const;
+  // Dead reckoning's uncertainty after a motion: `advance_m` driven (either way) after turning
+  // by `turn_rad` in place.
+  void GrowUncertainty(double turn_rad, double advance_m);
   bool MeasureRange(const char* why, std::optional<double>* distance_m);
   bool BackOff();
   void MeasureEvasion(double heading_error_rad);
@@ -120,6 +133,7 @@ class Explorer {
   PhotoSink sink_;
   ExploreOptions options_;
   std::function<void(State, State)> observer_;
+  KnownMarkers known_markers_;
 
   int next_photo_number_ = 1;
   int photos_ = 0;
@@ -135,6 +149,8 @@ class Explorer {
   bool photo_emitted_ = false;
   std::deque<PhotoRecord> recent_;                 // the last localised photos, newest at the back
   std::optional<geometry::Pose2> predicted_base_;  // dead reckoning since the last localisation
+  double predicted_position_sd_m_ = 0.0;           // its one sigma
+  double predicted_yaw_sd_rad_ = 0.0;
   std::optional<Eigen::Isometry3d> T_map_origin_;
   int lateral_turn_sign_ = 0;                  // +1: step to the left, -1: to the right
   bool lateral_blocked_ = false;               // the ultrasonic left no room for the last step

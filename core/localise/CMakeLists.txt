@@ -1,2 +1,2 @@
-target_sources(otslam_core PRIVATE localise.cc)
-otslam_test(core_localise_test SOURCES localise_test.cc LINK otslam_core)
+target_sources(otslam_core PRIVATE localise.cc map_fix.cc)
+otslam_test(core_localise_test SOURCES localise_test.cc map_fix_test.cc LINK otslam_core)

@@ -4,23 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/localise/wall_marker_for_tests.h"
+
 namespace otslam::localise {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-// A marker on a wall of the map: its face looks along `normal_yaw` into the room (the marker's
-// z axis points the other way, into the wall), its centre at (x, y, height).
-Eigen::Isometry3d WallMarker(double x, double y, double height, double normal_yaw) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d z_in = -Eigen::Vector3d(std::cos(normal_yaw), std::sin(normal_yaw), 0);
-  const Eigen::Vector3d y_down(0, 0, -1);
-  pose.linear().col(0) = y_down.cross(z_in);
-  pose.linear().col(1) = y_down;
-  pose.linear().col(2) = z_in;
-  pose.translation() = Eigen::Vector3d(x, y, height);
-  return pose;
-}
 
 Eigen::Isometry3d Seen(const Eigen::Isometry3d& T_map_camera, const Eigen::Isometry3d& marker) {
   return T_map_camera.inverse() * marker;

@@ -1,5 +1,7 @@
 #include "tools/otslam/run_truth.h"
 
+#include "core/util/log.h"
+
 #ifdef OTSLAM_HAVE_SIM
 #include "sim/sim_robot.h"
 #endif
@@ -20,6 +22,12 @@ std::optional<GroundTruth> GroundTruthOf([[maybe_unused]] hal::Robot& robot) {
     out.trajectory.push_back({hal::ToSeconds(s.time), s.pose});
   }
   out.collisions = static_cast<int>(truth.collisions.size());
+  // Where and when, for a person looking into a run that touched something.
+  for (const sim::Collision& c : truth.collisions) {
+    LOG_INFO("run: collision at " << hal::ToSeconds(c.time) << " s robot time: " << c.what
+                                  << " at (" << c.point.x() << ", " << c.point.y() << ") m, "
+                                  << c.speed_mps << " m/s");
+  }
   return out;
 #endif
 }

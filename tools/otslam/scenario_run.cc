@@ -248,6 +248,13 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
         return first_seen;
       },
       scenario.explore);
+  explorer.SetKnownMarkers([&] {
+    std::vector<localise::KnownMarker> known;
+    for (const map::MarkerNode& node : the_map.Nodes()) {
+      known.push_back({node.key, node.id, node.T_map_marker});
+    }
+    return known;
+  });
   // Saved before the first photo: a run whose camera never answers still leaves a loadable
   // (empty) map, as a run killed at any moment does.
   if (!resumed) map::SaveMap(map_file, the_map);
