@@ -41,5 +41,6 @@ otslam_test(sim_world_test SOURCES world_test.cc LINK otslam_sim)
 target_sources(otslam_sim PRIVATE nav_layout.cc)
 
 # Faults injected behind the HAL (a scenario's faults: section).
-target_sources(otslam_sim PRIVATE faults.cc)
-otslam_test(sim_faults_test SOURCES faults_test.cc random_streams_test.cc LINK otslam_sim)
+target_sources(otslam_sim PRIVATE faults.cc photo_faults.cc)
+otslam_test(sim_faults_test SOURCES faults_test.cc photo_faults_test.cc random_streams_test.cc
+            LINK otslam_sim)

@@ -13,7 +13,8 @@ bool FaultOptions::IsValid(std::string* error) const {
     return false;
   };
   for (double p : {ultrasonic.missed_echo_probability, ultrasonic.spurious_echo_probability,
-                   camera.dropped_photo_probability, camera.black_photo_probability}) {
+                   camera.dropped_photo_probability, camera.black_photo_probability,
+                   camera.blurred_photo_probability}) {
     if (!(p >= 0.0 && p <= 1.0)) return fail("fault probabilities must be from 0 to 1");
   }
   if (ultrasonic.missed_echo_probability + ultrasonic.spurious_echo_probability > 1.0 ||
@@ -23,6 +24,16 @@ bool FaultOptions::IsValid(std::string* error) const {
   if (!(ultrasonic.spurious_min_m > 0.0 && ultrasonic.spurious_min_m <= ultrasonic.spurious_max_m &&
         std::isfinite(ultrasonic.spurious_max_m))) {
     return fail("spurious echoes need 0 < spurious_min_m <= spurious_max_m");
+  }
+  if (!(camera.blur_length_px >= 1.0 && camera.blur_length_px <= 100.0)) {
+    return fail("the motion blur must be from 1 to 100 pixels long");
+  }
+  for (const Poster& poster : posters) {
+    if (poster.beside.empty()) return fail("a poster must hang beside a named marker");
+    if (!(poster.side_m >= 0.02 && poster.side_m <= 1.0)) {
+      return fail("a poster's side must be from 0.02 to 1 m");
+    }
+    if (!(std::abs(poster.offset_m) <= 2.0)) return fail("a poster's offset must be within 2 m");
   }
   for (double f : {drive.left_speed_factor, drive.right_speed_factor}) {
     if (!(f >= 0.0 && f <= 1.5)) return fail("speed factors must be from 0 to 1.5");
@@ -37,7 +48,8 @@ bool FaultOptions::IsValid(std::string* error) const {
 }
 
 FaultOptions LoadFaultOptions(const io::YamlField& section) {
-  section.ExpectOnlyKeys({"ultrasonic", "camera", "drive", "battery", "servo"});
+  section.ExpectOnlyKeys(
+      {"ultrasonic", "camera", "lighting", "posters", "drive", "battery", "servo"});
   FaultOptions f;
   auto probability = [](const io::YamlField& map, const char* key) {
     return map.Has(key) ? map.Required(key).Number(0.0, 1.0) : 0.0;
@@ -58,11 +70,49 @@ FaultOptions LoadFaultOptions(const io::YamlField& section) {
     }
   }
   if (auto camera = section.Optional("camera")) {
-    camera->ExpectOnlyKeys({"dropped_photo_probability", "black_photo_probability"});
+    camera->ExpectOnlyKeys({"dropped_photo_probability", "black_photo_probability",
+                            "blurred_photo_probability", "blur_length_px"});
     f.camera.dropped_photo_probability = probability(*camera, "dropped_photo_probability");
     f.camera.black_photo_probability = probability(*camera, "black_photo_probability");
+    f.camera.blurred_photo_probability = probability(*camera, "blurred_photo_probability");
+    if (auto length = camera->Optional("blur_length_px")) {
+      f.camera.blur_length_px = length->Number(1.0, 100.0);
+    }
     if (f.camera.dropped_photo_probability + f.camera.black_photo_probability > 1.0) {
       camera->Fail("expected dropped_photo_probability + black_photo_probability <= 1");
+    }
+  }
+  if (auto lighting = section.Optional("lighting")) {
+    lighting->ExpectOnlyKeys({"glare_markers", "shadow_markers"});
+    auto names = [](const io::YamlField& map, const char* key) {
+      std::vector<std::string> out;
+      if (auto list = map.Optional(key)) {
+        for (const io::YamlField& name : list->Elements()) out.push_back(name.String());
+      }
+      return out;
+    };
+    f.lighting.glare_markers = names(*lighting, "glare_markers");
+    f.lighting.shadow_markers = names(*lighting, "shadow_markers");
+  }
+  if (auto posters = section.Optional("posters")) {
+    for (const io::YamlField& p : posters->Elements()) {
+      p.ExpectOnlyKeys({"shape", "beside", "offset", "size"});
+      Poster poster;
+      const io::YamlField shape = p.Required("shape");
+      const std::string name = shape.String();
+      if (name == "play") {
+        poster.shape = Poster::Shape::kPlay;
+      } else if (name == "foreign") {
+        poster.shape = Poster::Shape::kForeign;
+      } else if (name == "lookalike") {
+        poster.shape = Poster::Shape::kLookalike;
+      } else {
+        shape.Fail("expected play, foreign or lookalike, got '" + name + "'");
+      }
+      poster.beside = p.Required("beside").String();
+      poster.offset_m = p.Required("offset").Number(-2.0, 2.0);
+      if (auto size = p.Optional("size")) poster.side_m = size->Number(0.02, 1.0);
+      f.posters.push_back(poster);
     }
   }
   if (auto drive = section.Optional("drive")) {
@@ -89,7 +139,8 @@ FaultInjector::FaultInjector(const FaultOptions& options, std::uint64_t seed)
     : options_(options),
       echo_rng_(RandomStream(seed, kEchoFaultStream)),
       photo_rng_(RandomStream(seed, kPhotoFaultStream)),
-      servo_rng_(RandomStream(seed, kServoFaultStream)) {}
+      servo_rng_(RandomStream(seed, kServoFaultStream)),
+      blur_rng_(RandomStream(seed, kBlurFaultStream)) {}
 
 std::optional<double> FaultInjector::Echo(std::optional<double> echo_m) {
   const UltrasonicFaults& us = options_.ultrasonic;
@@ -113,6 +164,14 @@ FaultInjector::PhotoFault FaultInjector::NextPhoto() {
     return PhotoFault::kBlack;
   }
   return PhotoFault::kNone;
+}
+
+std::optional<double> FaultInjector::NextBlur() {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double which = uniform(blur_rng_);
+  const double direction = std::numbers::pi * uniform(blur_rng_);
+  if (which < options_.camera.blurred_photo_probability) return direction;
+  return std::nullopt;
 }
 
 double FaultInjector::ServoEnd(double target_rad) {

@@ -37,21 +37,40 @@ std::string LoadError(const std::string& yaml) {
 }
 
 TEST(Faults, TheSectionReadsEveryFault) {
-  const FaultOptions f =
-      LoadFaultOptions(io::YamlField::LoadString("faults:\n"
-                                                 "  ultrasonic: {missed_echo_probability: 0.2,\n"
-                                                 "               spurious_echo_probability: 0.1,\n"
-                                                 "               spurious_range_m: [0.1, 0.2]}\n"
-                                                 "  camera: {dropped_photo_probability: 0.05,\n"
-                                                 "           black_photo_probability: 0.1}\n"
-                                                 "  drive: {left_speed_factor: 0.8}\n"
-                                                 "  battery: {sag_per_minute: 0.1}\n"
-                                                 "  servo: {jitter_sd_deg: 3}\n",
-                                                 "scenario.yaml")
-                           .Required("faults"));
+  const FaultOptions f = LoadFaultOptions(
+      io::YamlField::LoadString("faults:\n"
+                                "  ultrasonic: {missed_echo_probability: 0.2,\n"
+                                "               spurious_echo_probability: 0.1,\n"
+                                "               spurious_range_m: [0.1, 0.2]}\n"
+                                "  camera: {dropped_photo_probability: 0.05,\n"
+                                "           black_photo_probability: 0.1,\n"
+                                "           blurred_photo_probability: 0.3,\n"
+                                "           blur_length_px: 5}\n"
+                                "  lighting: {glare_markers: [P1, P2],\n"
+                                "             shadow_markers: [O4]}\n"
+                                "  posters:\n"
+                                "    - {shape: foreign, beside: P3, offset: -0.3}\n"
+                                "    - {shape: play, beside: P1, offset: 0.35,\n"
+                                "       size: 0.2}\n"
+                                "  drive: {left_speed_factor: 0.8}\n"
+                                "  battery: {sag_per_minute: 0.1}\n"
+                                "  servo: {jitter_sd_deg: 3}\n",
+                                "scenario.yaml")
+          .Required("faults"));
   EXPECT_DOUBLE_EQ(f.ultrasonic.missed_echo_probability, 0.2);
   EXPECT_DOUBLE_EQ(f.ultrasonic.spurious_max_m, 0.2);
   EXPECT_DOUBLE_EQ(f.camera.black_photo_probability, 0.1);
+  EXPECT_DOUBLE_EQ(f.camera.blurred_photo_probability, 0.3);
+  EXPECT_DOUBLE_EQ(f.camera.blur_length_px, 5.0);
+  EXPECT_EQ(f.lighting.glare_markers, (std::vector<std::string>{"P1", "P2"}));
+  EXPECT_EQ(f.lighting.shadow_markers, std::vector<std::string>{"O4"});
+  ASSERT_EQ(f.posters.size(), 2u);
+  EXPECT_EQ(f.posters[0].shape, Poster::Shape::kForeign);
+  EXPECT_EQ(f.posters[0].beside, "P3");
+  EXPECT_DOUBLE_EQ(f.posters[0].offset_m, -0.3);
+  EXPECT_DOUBLE_EQ(f.posters[0].side_m, 0.10);
+  EXPECT_EQ(f.posters[1].shape, Poster::Shape::kPlay);
+  EXPECT_DOUBLE_EQ(f.posters[1].side_m, 0.2);
   EXPECT_DOUBLE_EQ(f.drive.left_speed_factor, 0.8);
   EXPECT_DOUBLE_EQ(f.drive.right_speed_factor, 1.0);
   EXPECT_DOUBLE_EQ(f.battery.sag_per_minute, 0.1);
@@ -71,6 +90,16 @@ TEST(Faults, BadSectionsNameTheField) {
                                    "spurious_echo_probability <= 1"));
   EXPECT_THAT(LoadError("faults:\n  ultrasonic: {spurious_range_m: [0.3, 0.1]}\n"),
               ::testing::HasSubstr("expected [min, max] with 0 < min <= max"));
+  EXPECT_THAT(LoadError("faults:\n  posters:\n    - {shape: square, beside: P1, offset: 0}\n"),
+              ::testing::HasSubstr("scenario.yaml:3: field 'faults.posters[0].shape': expected "
+                                   "play, foreign or lookalike, got 'square'"));
+  EXPECT_THAT(LoadError("faults:\n  posters:\n    - {shape: play, offset: 0}\n"),
+              ::testing::HasSubstr("field 'faults.posters[0].beside': missing"));
+  EXPECT_THAT(
+      LoadError("faults:\n  camera: {blur_length_px: 0}\n"),
+      ::testing::HasSubstr("field 'faults.camera.blur_length_px': expected a number from 1"));
+  EXPECT_THAT(LoadError("faults:\n  lighting: {glare: [P1]}\n"),
+              ::testing::HasSubstr("field 'faults.lighting.glare': unknown key"));
   EXPECT_THAT(LoadError("faults:\n  wheel: {}\n"),
               ::testing::HasSubstr("field 'faults.wheel': unknown key"));
 }

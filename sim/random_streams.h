@@ -25,6 +25,7 @@ inline constexpr std::string_view kUltrasonicStream = "ultrasonic";  // noise an
 inline constexpr std::string_view kEchoFaultStream = "fault/ultrasonic";
 inline constexpr std::string_view kPhotoFaultStream = "fault/camera";
 inline constexpr std::string_view kServoFaultStream = "fault/servo";
+inline constexpr std::string_view kBlurFaultStream = "fault/blur";
 
 // The generator of stream `name` for the run seeded `seed` (the rule above).
 std::mt19937_64 RandomStream(std::uint64_t seed, std::string_view name);

@@ -50,6 +50,9 @@ std::unique_ptr<SimRobot> OpenSimRobot(const SimConfig& config) {
                                world.file.string() + ")");
   }
   if (!options.IsValid(&error)) sim.Fail(error);
+  if (const std::string wrong = CheckFaultsAgainstWorld(options.faults, world); !wrong.empty()) {
+    io::YamlField::LoadFile(config.scenario).Required("faults").Fail(wrong);
+  }
   return std::make_unique<SimRobot>(std::move(world), std::move(model), std::move(options));
 }
 

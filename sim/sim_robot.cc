@@ -69,6 +69,7 @@ SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
       view_rng_(RandomStream(options_.seed, kViewStream)),
       ultrasonic_rng_(RandomStream(options_.seed, kUltrasonicStream)),
       faults_(options_.faults, options_.seed),
+      photo_faults_(options_.faults, world),
       // sag_per_minute of the capacity each minute: capacity_ah * sag * 60 amperes.
       sag_current_a_(model_.battery.capacity_ah * options_.faults.battery.sag_per_minute * 60.0),
       step_(hal::Seconds(model_.physics_step_s)) {
@@ -226,12 +227,16 @@ hal::Result<hal::Photo> SimRobot::Capture() {
     return hal::Status(hal::StatusCode::kTimeout,
                        "camera: no frame came (simulated fault: a dropped photo)");
   }
+  const std::optional<double> blur = faults_.NextBlur();
   hal::Photo photo;
   try {
     photo.image = Render(CameraPose(), options_.camera, false, camera_rng_);
   } catch (const std::runtime_error& e) {
     return hal::Status(hal::StatusCode::kDeviceError, std::string("camera: ") + e.what());
   }
+  // The world's light and prints first, then the lens's smear of all of it.
+  photo_faults_.Apply(photo.image, options_.camera, CameraPose());
+  if (blur) BlurPhoto(photo.image, options_.faults.camera.blur_length_px, *blur);
   // Rendered all the same, so that the run's noise stays that of the run without the fault.
   if (fault == FaultInjector::PhotoFault::kBlack) photo.image.setTo(0);
   photo.stamp = now_;

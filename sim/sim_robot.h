@@ -19,6 +19,7 @@
 #include "hal/robot.h"
 #include "sim/battery.h"
 #include "sim/faults.h"
+#include "sim/photo_faults.h"
 #include "sim/renderer.h"
 #include "sim/robot_model.h"
 #include "sim/skid_steer.h"
@@ -143,6 +144,7 @@ class SimRobot : public hal::Robot,
   std::mt19937_64 view_rng_;        // other cameras' noise (RenderView)
   std::mt19937_64 ultrasonic_rng_;  // range noise and missed echoes
   FaultInjector faults_;
+  PhotoFaults photo_faults_;    // glare, shadows and posters over the robot camera's photos
   double sag_current_a_ = 0.0;  // the battery sag as a current drawn all the time
   double pan_commanded_rad_ = 0.0;
   GroundTruth truth_;

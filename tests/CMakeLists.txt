@@ -52,7 +52,8 @@ if(OTSLAM_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   add_dependencies(remote_exploration_test otslam)
 
   # The fault scenarios (scenarios/faults/), one short run each.
-  otslam_test(fault_scenarios_test SOURCES fault_scenarios_test.cc LINK otslam_core LABELS heavy
+  otslam_test(fault_scenarios_test SOURCES fault_scenarios_test.cc LINK otslam_core otslam_sim
+              LABELS heavy
               TIMEOUT 600)
   target_compile_definitions(fault_scenarios_test PRIVATE OTSLAM_BINARY="$<TARGET_FILE:otslam>")
   add_dependencies(fault_scenarios_test otslam)

@@ -260,6 +260,11 @@ std::vector<BrokenCase> Cases() {
        kRun,
        "scenario.yaml:6",
        {"field 'sim.battery'", "half", "full, nominal, low"}},
+      {"faults-naming-a-marker-the-world-has-not",
+       {{"scenario.yaml", Scenario(kSim, "faults:\n  lighting: {glare_markers: [P3, P42]}\n")}},
+       kRun,
+       "scenario.yaml:9",
+       {"field 'faults'", "no marker named 'P42' (for glare)", "thesis-arena.yaml"}},
 
       // Camera calibrations.
       {"calibration-of-another-image-size",
@@ -343,9 +348,7 @@ class BrokenFile : public ::testing::TestWithParam<BrokenCase> {};
 
 TEST_P(BrokenFile, ExitsTwoWithOneMessageNamingFileFieldAndExpectation) {
   const BrokenCase& c = GetParam();
-  const fs::path dir = fs::path(::testing::TempDir()) / ("otslam-broken-" + c.name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = otslam::cli_testing::MakeUniqueTempDir("otslam-broken-" + c.name + "-");
   auto expand = [&](const std::string& text) {
     return Replace(Replace(text, "{src}", OTSLAM_SOURCE_DIR), "{dir}", dir.string());
   };

@@ -11,15 +11,33 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "core/map/map_file.h"
+#include "core/markers/marker_model.h"
 #include "core/mission/scenario.h"
+#include "sim/sim_config.h"
 #include "tests/run_otslam.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// Rows of the run's detections.tsv (a header, then one row per detection) with this ID.
+int DetectionsOfId(const fs::path& tsv, int id) {
+  std::ifstream in(tsv);
+  std::string line;
+  std::getline(in, line);
+  int count = 0;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    for (int column = 0; column < 5; ++column) std::getline(fields, field, '\t');  // the fifth: id
+    if (field == std::to_string(id)) ++count;
+  }
+  return count;
+}
 
 class FaultScenario : public ::testing::TestWithParam<const char*> {};
 
@@ -34,10 +52,9 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   const fs::path scenario =
       fs::path(OTSLAM_SOURCE_DIR) / "scenarios/faults" / (std::string(GetParam()) + ".yaml");
   const otslam::mission::Expectations expect = otslam::mission::LoadScenario(scenario).expect;
-  // Per process: other worktrees on the machine run the same tests.
+  // Its own folder: other worktrees and ctest runs on the machine run the same tests.
   const fs::path out =
-      fs::temp_directory_path() / ("otslam_fault_" + std::to_string(getpid()) + "_" + GetParam());
-  fs::remove_all(out);
+      otslam::cli_testing::MakeUniqueTempDir("otslam_fault_" + std::string(GetParam()) + "_");
   const otslam::cli_testing::Outcome run = otslam::cli_testing::RunOtslam(
       "run " + scenario.string() + " --out " + out.string() + " --no-progress");
   std::ifstream in(out / "report.json");
@@ -54,6 +71,14 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   }
   // Stopped or not, the map the run saved loads.
   EXPECT_NO_THROW(otslam::map::LoadMap(out / "map.json"));
+  // Posters were in view (a foreign print reads as ID 5), and none was mapped: the report's
+  // expectations count a map marker far from every true one of its ID as spurious.
+  if (!otslam::sim::LoadSimConfig(scenario).faults.posters.empty()) {
+    EXPECT_GT(DetectionsOfId(out / "detections.tsv", otslam::markers::kUnknownMarkerId), 0);
+    for (const char* map : {"mapped", "joint"}) {
+      EXPECT_EQ(r[map]["markers_spurious"].get<int>(), 0) << map;
+    }
+  }
   if (!HasFailure()) fs::remove_all(out);  // kept to look at when the test fails
 }
 
@@ -62,21 +87,20 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
 // docs/reliability.md has each scenario's seeds).
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          ::testing::Values("missed-echoes", "spurious-echoes", "black-photos",
-                                           "battery-sag", "dead-camera"),
+                                           "dropped-photos", "battery-sag", "dead-camera", "glare",
+                                           "shadow", "false-posters"),
                          TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
 // `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
-// (docs/reliability.md; seeds 1-3, all complete with no collision):
-// dropped-photos: retaken; on main of 13 Dec evening the release build meets it on seeds 1-3,
-//   but the ASan build takes another course on seed 1 and misses it (before the detector's
-//   area edges: outside the bars on seeds 1 and 3);
-// slow-left-side: met on seed 3 only (seed 1: 10.9 cm RMS, extent 8.9 % off; seed 2: extent
-//   4.4 % off);
-// servo-jitter: the joint BA estimates each pan; met on seeds 1 and 3, seed 2 3.3 cm RMS and
-//   extent 4.5 % off.
+// (docs/reliability.md has seeds 1-3 of each, release build, 14 Dec 2026):
+// slow-left-side: met on seed 3 only; on seed 1 the robot curves out of sight of the wall
+//   markers, a new marker is placed from dead reckoning and the joint BA leaves one view out
+//   as an outlier, which unlinks half the map (10.9 cm RMS);
+// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help);
+// motion-blur: met on seed 2; seeds 1 and 3 4.2 and 4.1 cm RMS, extent 4.1 and 4.6 % off.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("dropped-photos", "slow-left-side", "servo-jitter"),
+                         ::testing::Values("slow-left-side", "servo-jitter", "motion-blur"),
                          TestName);
 
 }  // namespace
