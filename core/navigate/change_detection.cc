@@ -70,8 +70,9 @@ std::vector<MapChange> ChangeDetector::Observe(const geometry::Pose2& pose,
   };
   // A marker seen where the map has it: the votes that it is missing or moved were wrong.
   for (const auto& [s, key] : at.matches) {
-    std::erase_if(pending_, [&](const Pending& p) {
-      return p.change.key == key && p.change.kind != MapChange::Kind::kNew;
+    // `seen_key`: clang before 16 cannot capture a structured binding (the fuzz preset).
+    std::erase_if(pending_, [&, seen_key = key](const Pending& p) {
+      return p.change.key == seen_key && p.change.kind != MapChange::Kind::kNew;
     });
   }
   // Seen where the map has nothing of its ID.
