@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (the fuzz preset: clang, ASan, UBSan) and runs each for a bounded
-# time on its seed corpus in tests/data/fuzz/<target>/. New inputs the fuzzer finds go to
+# Installs what is needed (tools/setup.sh: clang and libFuzzer among the rest), builds the
+# libFuzzer targets (the fuzz preset: clang, ASan, UBSan) and runs each for a bounded time on its
+# seed corpus in tests/data/fuzz/<target>/. New inputs the fuzzer finds go to
 # build/fuzz/corpus/<target>/ (kept between runs, never into the repository); the dictionary
 # tests/data/fuzz/<target>.dict gives the fuzzer the format's keys and tricky tokens. A crash, a
 # leak, a timeout or a broken invariant is saved as build/fuzz/findings/<target>-* and fails the
@@ -28,6 +29,7 @@ for t in "${targets[@]}"; do
   [[ -d "tests/data/fuzz/$t" ]] || { echo "fuzz: no target '$t'" >&2; exit 2; }
 done
 
+tools/setup.sh
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}"
 
