@@ -101,7 +101,10 @@ TEST(RemoteExploration, TheWholeRunGivesTheInProcessMap) {
         RunOtslam("-v run " + kScenario.string() + " --backend remote --robot " +
                   "127.0.0.1 --control-port " + std::to_string(robotd.control_port()) +
                   " --vision-port " + std::to_string(robotd.vision_port()) +
-                  " --no-progress --out " + (scratch / "remote").string());
+                  // What is compared is the run, not robotd's speed: on a loaded machine its
+                  // first photo (the renderer's set-up) took over the 20 s default, and the
+                  // retaken photo made another run.
+                  " --reply-timeout 600 --no-progress --out " + (scratch / "remote").string());
     keep_log("remote.log", remote.output);
     ASSERT_TRUE(fs::exists(scratch / "remote/map.json")) << remote.output;
   }

@@ -5,9 +5,6 @@
 namespace otslam::remote {
 namespace {
 
-constexpr size_t kMaxReplyLine = 16384;  // detection lines are long
-constexpr int kMaxImageSide = 8192;
-
 const char* MotionCode(hal::Motion motion) {
   switch (motion) {
     case hal::Motion::kTurnLeft:
@@ -57,8 +54,8 @@ hal::Result<long long> IntegerField(const Reply& reply, const std::string& key, 
 }
 
 // Reads the greeting and checks that the port speaks this protocol.
-hal::Status ExpectGreeting(Connection& connection, const char* channel, hal::Duration timeout) {
-  auto line = connection.ReadLine(timeout, kMaxReplyLine);
+hal::Status ExpectGreeting(RequestChannel& connection, const char* channel, hal::Duration timeout) {
+  auto line = connection.Greeting(timeout);
   if (!line.ok()) return line.status();
   const auto words = SplitWords(*line);
   if (words.size() >= 2 && words[0] == "error") return ParseReply(*line).status;
@@ -73,22 +70,26 @@ hal::Status ExpectGreeting(Connection& connection, const char* channel, hal::Dur
 
 }  // namespace
 
-RemoteRobot::RemoteRobot(Connection control, Connection vision, const RemoteOptions& options)
+RemoteRobot::RemoteRobot(RequestChannel control, RequestChannel vision,
+                         const RemoteOptions& options)
     : control_(std::move(control)), vision_(std::move(vision)), options_(options) {}
 
 hal::Result<std::unique_ptr<RemoteRobot>> RemoteRobot::Connect(const RemoteOptions& options) {
   auto control = Connection::Connect(options.host, options.control_port, options.connect_timeout);
   if (!control.ok()) return control.status();
-  if (hal::Status s = ExpectGreeting(*control, "control", options.connect_timeout); !s.ok()) {
+  RequestChannel control_channel(std::move(*control));
+  if (hal::Status s = ExpectGreeting(control_channel, "control", options.connect_timeout);
+      !s.ok()) {
     return s;
   }
   auto vision = Connection::Connect(options.host, options.vision_port, options.connect_timeout);
   if (!vision.ok()) return vision.status();
-  if (hal::Status s = ExpectGreeting(*vision, "vision", options.connect_timeout); !s.ok()) {
+  RequestChannel vision_channel(std::move(*vision));
+  if (hal::Status s = ExpectGreeting(vision_channel, "vision", options.connect_timeout); !s.ok()) {
     return s;
   }
   std::unique_ptr<RemoteRobot> robot(
-      new RemoteRobot(std::move(*control), std::move(*vision), options));
+      new RemoteRobot(std::move(control_channel), std::move(vision_channel), options));
   auto info = robot->Request(robot->control_, "info");
   if (!info.ok()) return info.status();
   auto backend = info->Field("backend");
@@ -105,14 +106,9 @@ hal::Result<std::unique_ptr<RemoteRobot>> RemoteRobot::Connect(const RemoteOptio
   return robot;
 }
 
-hal::Result<Reply> RemoteRobot::Request(Connection& connection, const std::string& line,
+hal::Result<Reply> RemoteRobot::Request(RequestChannel& channel, const std::string& line,
                                         hal::Duration extra) const {
-  if (hal::Status s = connection.Send(line + "\n"); !s.ok()) return s;
-  auto text = connection.ReadLine(options_.reply_timeout + extra, kMaxReplyLine);
-  if (!text.ok()) return text.status();
-  Reply reply = ParseReply(*text);
-  if (!reply.status.ok()) return reply.status;
-  return reply;
+  return channel.Request(line, options_.reply_timeout + extra);
 }
 
 hal::Status RemoteRobot::Simple(const std::string& line, hal::Duration extra) {
@@ -179,21 +175,24 @@ hal::Result<hal::RangeReading> RemoteRobot::Measure() {
 hal::Result<hal::Photo> RemoteRobot::Capture() {
   auto reply = Request(vision_, "photo raw");
   if (!reply.ok()) return reply.status();
+  // The pixels are read whatever else the reply says, so that they are not taken for the next
+  // reply.
+  auto bytes = IntegerField(*reply, "bytes", kMaxPayloadBytes);
+  if (!bytes.ok()) return bytes.status();
+  auto pixels = vision_.Payload(static_cast<size_t>(*bytes), options_.reply_timeout);
+  if (!pixels.ok()) return pixels.status();
   auto number = IntegerField(*reply, "photo", 1ll << 40);
   auto stamp = SecondsField(*reply, "stamp");
   auto width = IntegerField(*reply, "width", kMaxImageSide);
   auto height = IntegerField(*reply, "height", kMaxImageSide);
   auto type = reply->Field("type");
-  auto bytes = IntegerField(*reply, "bytes", 3ll * kMaxImageSide * kMaxImageSide);
-  for (const hal::Status* s : {&number.status(), &stamp.status(), &width.status(), &height.status(),
-                               &type.status(), &bytes.status()}) {
+  for (const hal::Status* s :
+       {&number.status(), &stamp.status(), &width.status(), &height.status(), &type.status()}) {
     if (!s->ok()) return *s;
   }
   if (*type != "grey" && *type != "bgr") return BadReply("type=" + *type);
   const int channels = *type == "grey" ? 1 : 3;
   if (*bytes != *width * *height * channels) return BadReply("the byte count does not match");
-  auto pixels = vision_.ReadBytes(static_cast<size_t>(*bytes), options_.reply_timeout);
-  if (!pixels.ok()) return pixels.status();
   hal::Photo photo;
   photo.number = static_cast<int>(*number);
   photo.stamp = *stamp;
@@ -215,11 +214,20 @@ hal::Result<std::unique_ptr<hal::Robot>> OpenRemoteRobot(const hal::BackendOptio
                            "remote: " + key + "=" + value + " is not a port (1..65535)");
       }
       (key == "control_port" ? remote.control_port : remote.vision_port) = static_cast<int>(*port);
+    } else if (key == "reply_timeout_s") {
+      const auto seconds = ParseReal(value);
+      if (!seconds || *seconds < 0.1 || *seconds > 3600.0) {
+        return hal::Status(hal::StatusCode::kInvalidArgument,
+                           "remote: reply_timeout_s=" + value + " is not 0.1 to 3600 seconds");
+      }
+      remote.reply_timeout =
+          std::chrono::duration_cast<hal::Duration>(std::chrono::duration<double>(*seconds));
     } else {
       // Settings of other backends (a seed) belong to the robotd end.
       LOG_WARNING("remote: setting '" << key
                                       << "' ignored (known: host, control_port, "
-                                         "vision_port; the robot's own settings go to robotd)");
+                                         "vision_port, reply_timeout_s; the robot's own settings "
+                                         "go to robotd)");
     }
   }
   auto robot = RemoteRobot::Connect(remote);

@@ -10,7 +10,7 @@
 
 #include "hal/registry.h"
 #include "hal/remote/protocol.h"
-#include "hal/remote/socket.h"
+#include "hal/remote/request_channel.h"
 #include "hal/robot.h"
 
 namespace otslam::remote {
@@ -43,7 +43,7 @@ class RemoteRobot : public hal::Robot,
   hal::RangeSensor& range() override { return *this; }
 
  private:
-  RemoteRobot(Connection control, Connection vision, const RemoteOptions& options);
+  RemoteRobot(RequestChannel control, RequestChannel vision, const RemoteOptions& options);
 
   hal::Timestamp Now() const override;
   hal::Status WaitUntil(hal::Timestamp t) override;
@@ -57,13 +57,13 @@ class RemoteRobot : public hal::Robot,
   hal::Result<hal::RangeReading> Measure() override;
 
   // Sends `line` and reads the reply line; `extra` is robot time the request may take.
-  hal::Result<Reply> Request(Connection& connection, const std::string& line,
+  hal::Result<Reply> Request(RequestChannel& channel, const std::string& line,
                              hal::Duration extra = hal::Duration::zero()) const;
   hal::Status Simple(const std::string& line, hal::Duration extra = hal::Duration::zero());
 
   // Mutable: Clock::Now() is const but asks the robot (and keeps its last answer).
-  mutable Connection control_;
-  mutable Connection vision_;
+  mutable RequestChannel control_;
+  mutable RequestChannel vision_;
   mutable hal::Timestamp last_time_ = hal::Timestamp::zero();
   RemoteOptions options_;
   std::string remote_backend_;

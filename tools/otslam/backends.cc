@@ -23,7 +23,8 @@ void RegisterBackends([[maybe_unused]] hal::BackendRegistry& registry) {
 
   // Remote robot.
   registry.Register("remote",
-                    "a robot served by `otslam robotd` elsewhere; settings: host, control_port",
+                    "a robot served by `otslam robotd` elsewhere; settings: host, control_port, "
+                    "vision_port, reply_timeout_s",
                     remote::OpenRemoteRobot);
 }
 

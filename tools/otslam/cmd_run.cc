@@ -22,6 +22,10 @@ void AddRunCommand(CLI::App& app, Context& context) {
       ->check(CLI::Range(1, 65535));
   sub->add_option("--vision-port", request->vision_port, "remote: robotd's vision port (2002)")
       ->check(CLI::Range(1, 65535));
+  sub->add_option("--reply-timeout", request->reply_timeout_s,
+                  "remote: seconds a robot may take to answer, beyond the robot time the request "
+                  "takes (20)")
+      ->check(CLI::Range(0.1, 3600.0));
   sub->add_flag("--resume", request->resume,
                 "Go on from the folder's map.json (the robot starts again from its start pose)");
   sub->add_flag("!--no-progress", request->progress, "No progress bar");

@@ -177,6 +177,9 @@ hal::BackendOptions BackendOptionsOf(const RunRequest& request) {
   if (!request.robot_host.empty()) options.settings["host"] = request.robot_host;
   if (request.control_port) options.settings["control_port"] = std::to_string(request.control_port);
   if (request.vision_port) options.settings["vision_port"] = std::to_string(request.vision_port);
+  if (request.reply_timeout_s > 0) {
+    options.settings["reply_timeout_s"] = std::to_string(request.reply_timeout_s);
+  }
   return options;
 }
 

@@ -21,6 +21,7 @@ struct RunRequest {
   // The remote backend's robotd: host and ports (0: the protocol's 2001 and 2002).
   std::string robot_host;
   int control_port = 0, vision_port = 0;
+  double reply_timeout_s = 0.0;  // 0: the remote backend's default
   bool resume = false;   // go on from DIR/map.json
   bool progress = true;  // a progress bar when stderr is a terminal
 };
