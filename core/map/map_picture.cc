@@ -379,6 +379,37 @@ void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
 
 }  // namespace
 
+std::vector<ObstacleBox> ObstacleBoxes(const std::vector<MapMarker>& markers, double side_m) {
+  struct Group {
+    Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();
+    Eigen::Vector2d quadrupled_heading_sum = Eigen::Vector2d::Zero();
+    int n = 0;
+    Eigen::Vector2d Centre() const { return centre_sum / n; }
+  };
+  std::vector<Group> groups;
+  for (const MapMarker& m : markers) {
+    if (m.id == 1) continue;
+    const Face f = FaceOf(m);
+    const Eigen::Vector2d centre = f.centre - side_m / 2 * f.facing;
+    // Four times the heading: the four faces' headings become one direction.
+    const double heading4 = 4.0 * std::atan2(f.along.y(), f.along.x());
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return (g.Centre() - centre).norm() < side_m / 2;
+    });
+    if (group == groups.end()) group = groups.insert(groups.end(), Group{});
+    group->centre_sum += centre;
+    group->quadrupled_heading_sum += Eigen::Vector2d(std::cos(heading4), std::sin(heading4));
+    ++group->n;
+  }
+  std::vector<ObstacleBox> boxes;
+  for (const Group& g : groups) {
+    const double heading =
+        std::atan2(g.quadrupled_heading_sum.y(), g.quadrupled_heading_sum.x()) / 4.0;
+    boxes.push_back({g.Centre(), {std::cos(heading), std::sin(heading)}, g.n});
+  }
+  return boxes;
+}
+
 void WriteComparisonPicture(const std::vector<MapMarker>& initial,
                             const std::vector<MapMarker>& optimised, const PictureOverlay& overlay,
                             const PictureOptions& options, const std::filesystem::path& png,
@@ -461,25 +492,23 @@ void WriteFinalMapPicture(const std::vector<MapMarker>& markers, const PictureOv
           });
         }
         for (const MapMarker& m : markers) {
+          if (m.id != 1) continue;
           const Face f = FaceOf(m);
-          if (m.id == 1) {
-            p.Colour(kWall);
-            p.Width(4.0);
-            p.Line(f.centre - options.wall_line_m / 2 * f.along,
-                   f.centre + options.wall_line_m / 2 * f.along);
-          } else {
-            // The box stands behind the marker's face: its front face centred on the marker.
-            const double h = options.box_side_m / 2;
-            const Eigen::Vector2d c = f.centre - h * f.facing;
-            p.Polyline({c + h * (f.along + f.facing), c + h * (f.along - f.facing),
-                        c - h * (f.along + f.facing), c - h * (f.along - f.facing)},
-                       true);
-            p.Colour(kBox, 0.35);
-            p.FillPreserve();
-            p.Colour(kBox);
-            p.Width(2.0);
-            p.Stroke();
-          }
+          p.Colour(kWall);
+          p.Width(4.0);
+          p.Line(f.centre - options.wall_line_m / 2 * f.along,
+                 f.centre + options.wall_line_m / 2 * f.along);
+        }
+        for (const ObstacleBox& box : ObstacleBoxes(markers, options.box_side_m)) {
+          const double h = options.box_side_m / 2;
+          const Eigen::Vector2d a = h * box.axis, b(-a.y(), a.x());
+          const Eigen::Vector2d& c = box.centre;
+          p.Polyline({c + a + b, c + a - b, c - a - b, c - a + b}, true);
+          p.Colour(kBox, 0.35);
+          p.FillPreserve();
+          p.Colour(kBox);
+          p.Width(2.0);
+          p.Stroke();
         }
         legend.Row("wall (along a wall marker)", [&](const Eigen::Vector2d& at) {
           p.Colour(kWall);

@@ -48,6 +48,19 @@ void WriteFinalMapPicture(const std::vector<MapMarker>& markers, const PictureOv
                           const PictureOptions& options, const std::filesystem::path& png,
                           const std::filesystem::path& svg);
 
+// An obstacle box of the final map, seen from above in the thesis plane (x, z), metres: a
+// square with one side along `axis` (a unit vector).
+struct ObstacleBox {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
+  int markers = 0;  // obstacle markers on it
+};
+// A box of side `side_m` behind each obstacle marker (ID other than 1), its front face centred
+// on the marker. Markers whose boxes lie within half a side of each other are faces of one box:
+// it is drawn once, at the mean of their centres and headings (a heading counts modulo 90
+// degrees: any face may carry the marker).
+std::vector<ObstacleBox> ObstacleBoxes(const std::vector<MapMarker>& markers, double side_m);
+
 // The extent of a map as Fig. 4.3 bounds it: max - min of the markers' thesis x and z, metres.
 Eigen::Vector2d MapExtent(const std::vector<MapMarker>& markers);
 

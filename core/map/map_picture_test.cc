@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -82,6 +83,48 @@ TEST_F(MapPicture, EmptyMapsStillDrawAFrame) {
   const auto png = Out("map_empty.png");
   WriteFinalMapPicture({}, PictureOverlay{}, PictureOptions{}, png, {});
   EXPECT_FALSE(cv::imread(png.string()).empty());
+}
+
+// A marker of `id` on a face of the box centred at (x, y) in the map frame (metres), of side
+// `side`, turned by `yaw`; `face` 0..3 counts the faces anticlockwise from the one facing -x.
+MapMarker OnBox(int key, int id, double x, double y, double yaw, int face, double side) {
+  const double facing_yaw = yaw + std::numbers::pi + face * std::numbers::pi / 2;
+  const Eigen::Vector3d out(std::cos(facing_yaw), std::sin(facing_yaw), 0.0);
+  MapMarker m{key, id, Eigen::Isometry3d::Identity()};
+  // Marker z into the face, y down, x = y cross z (docs/conventions.md).
+  const Eigen::Vector3d into = -out, down(0, 0, -1);
+  m.T_map_marker.linear() << down.cross(into), down, into;
+  m.T_map_marker.translation() = Eigen::Vector3d(x, y, 0.0) + side / 2 * out;
+  return m;
+}
+
+TEST(ObstacleBoxesTest, TheFacesOfOneBoxMakeOneBoxAndOtherBoxesTheirOwn) {
+  const double side = 0.16, yaw = 0.3;
+  std::vector<MapMarker> markers = {
+      OnBox(0, 2, 1.0, 0.5, yaw, 0, side),  // two faces of one box
+      OnBox(1, 3, 1.0, 0.5, yaw, 1, side),
+      OnBox(2, 4, 1.6, 0.2, -0.2, 2, side),   // another box
+      {3, 1, Eigen::Isometry3d::Identity()},  // a wall marker: no box
+  };
+  // The second face measured 1 cm off: the box drawn between.
+  markers[1].T_map_marker.translation().x() += 0.01;
+  const std::vector<ObstacleBox> boxes = ObstacleBoxes(markers, side);
+  ASSERT_EQ(boxes.size(), 2u);
+  EXPECT_EQ(boxes[0].markers, 2);
+  EXPECT_EQ(boxes[1].markers, 1);
+  // Thesis plane: x = y_M, z = -x_M.
+  EXPECT_NEAR(boxes[0].centre.x(), 0.5, 1e-9);
+  EXPECT_NEAR(boxes[0].centre.y(), -1.005, 1e-9);
+  EXPECT_NEAR(boxes[1].centre.x(), 0.2, 1e-9);
+  EXPECT_NEAR(boxes[1].centre.y(), -1.6, 1e-9);
+  // Box sides along +-axis and its normal: the heading modulo 90 degrees.
+  const auto quarter_turn_residue = [](const Eigen::Vector2d& axis, double thesis_yaw) {
+    const double d = std::atan2(axis.y(), axis.x()) - thesis_yaw;
+    return std::remainder(d, std::numbers::pi / 2);
+  };
+  // The thesis plane is the map's floor turned by -90 degrees: headings agree modulo 90.
+  EXPECT_NEAR(quarter_turn_residue(boxes[0].axis, yaw), 0.0, 1e-9);
+  EXPECT_NEAR(quarter_turn_residue(boxes[1].axis, -0.2), 0.0, 1e-9);
 }
 
 TEST(MapExtentTest, IsMaxMinusMinInTheThesisPlane) {
