@@ -36,8 +36,11 @@ verify: {max_per_stop: 2}
 # Ours: seconds to wait after every motion before a photo or an echo (the robot coasts for
 # about a quarter of a second once its motors stop; all photos of one stop must share a pose);
 # a photo that did not come or saw no light (brightest pixel below black_level) is taken
-# again, at most `retakes` times.
-photo: {settle_s: 0.3, retakes: 2, black_level: 10}
+# again, at most `retakes` times; so is one smeared by motion, in which a marker's square has an
+# edge wider than blur_max_edge_px (sharp: 1.8-2.5 px; an 8 px smear: 6.2-8.9 px, measured on
+# the motion-blur scenario), and after the retakes its smeared markers are left out; a photo
+# that shows no marker is taken once more (retake_empty: a smear can hide every marker).
+photo: {settle_s: 0.3, retakes: 2, black_level: 10, blur_max_edge_px: 4, retake_empty: true}
 
 # Ultrasonic check (state C_c; section 9): evade below 30 cm. Ours: below back_off_m, reverse
 # to it before an evasion's arcs; a lateral adjust steps only as far as the ultrasonic allows;
@@ -67,5 +70,9 @@ localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_
            against_map: false}
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
-# the path since the origin was chosen encloses at least loop_min_area_m2); budgets.
-end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600}
+# the path since the origin was chosen encloses at least loop_min_area_m2); budgets. Ours:
+# origin_within_photos stops a run whose first 10 photos chose no origin (in the thesis arena
+# the first photo does; with the origin marker in glare or shadow the robot wandered blind and
+# touched the boxes from photo 15 on: docs/reliability.md).
+end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600,
+      origin_within_photos: 10}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/util/log.h"
 #include "sim/camera_mount.h"
 #include "sim/random_streams.h"
 
@@ -91,6 +92,9 @@ void SimRobot::StepOnce() {
   truth_.pose = physics_.Pose();
   truth_.battery_level = battery_.level();
   for (Touch& touch : physics_.TakeTouches()) {
+    // Ground truth in the log (the core never sees it): where a run's collisions happened.
+    LOG_INFO("sim: " << hal::ToSeconds(now_) << " s: the robot touched " << touch.what << " at "
+                     << touch.speed_mps << " m/s");
     truth_.collisions.push_back({now_, std::move(touch.what), touch.speed_mps, touch.point});
   }
   if (now_ >= next_sample_) Sample();
@@ -236,7 +240,11 @@ hal::Result<hal::Photo> SimRobot::Capture() {
   }
   // The world's light and prints first, then the lens's smear of all of it.
   photo_faults_.Apply(photo.image, options_.camera, CameraPose());
-  if (blur) BlurPhoto(photo.image, options_.faults.camera.blur_length_px, *blur);
+  if (blur) {
+    LOG_DEBUG("sim: " << hal::ToSeconds(now_) << " s: the photo smeared by motion, "
+                      << *blur * 180.0 / M_PI << " deg");
+    BlurPhoto(photo.image, options_.faults.camera.blur_length_px, *blur);
+  }
   // Rendered all the same, so that the run's noise stays that of the run without the fault.
   if (fault == FaultInjector::PhotoFault::kBlack) photo.image.setTo(0);
   photo.stamp = now_;

@@ -88,7 +88,8 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          ::testing::Values("missed-echoes", "spurious-echoes", "black-photos",
                                            "dropped-photos", "battery-sag", "dead-camera", "glare",
-                                           "shadow", "false-posters"),
+                                           "shadow", "false-posters", "motion-blur", "origin-glare",
+                                           "origin-shadow"),
                          TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
@@ -96,11 +97,9 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
 // (docs/reliability.md has seeds 1-3 of each, release build, 14 Dec 2026):
 // slow-left-side: met on seed 3 only; on seed 1 the robot curves out of sight of the wall
 //   markers, a new marker is placed from dead reckoning and the joint BA leaves one view out
-//   as an outlier, which unlinks half the map (10.9 cm RMS);
-// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help);
-// motion-blur: met on seed 2; seeds 1 and 3 4.2 and 4.1 cm RMS, extent 4.1 and 4.6 % off.
+//   as an outlier, which unlinks half the map (11.0 cm RMS);
+// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help).
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("slow-left-side", "servo-jitter", "motion-blur"),
-                         TestName);
+                         ::testing::Values("slow-left-side", "servo-jitter"), TestName);
 
 }  // namespace

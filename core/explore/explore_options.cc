@@ -39,6 +39,7 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
          Check(settle_s >= 0.0, "settle_s must not be negative", error) &&
+         Check(blur_max_edge_px > 0.0, "blur_max_edge_px must be positive", error) &&
          Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
          Check(ultrasonic_back_off_m >= 0.0 && ultrasonic_back_off_m < ultrasonic_threshold_m,
                "ultrasonic.back_off_m must be within [0, threshold_m)", error) &&
@@ -52,8 +53,11 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(advance_sd_per_m >= 0.0 && turn_sd_fraction >= 0.0 && evasion_yaw_sd_rad >= 0.0 &&
                    evasion_position_sd_m >= 0.0,
                "localise: dead reckoning's sigmas must not be negative", error) &&
-         Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0,
-               "end needs loop_evasions >= 1, max_photos >= 1 and max_seconds > 0", error);
+         Check(loop_evasions >= 1 && max_photos >= 1 && max_seconds > 0.0 &&
+                   origin_within_photos >= 1,
+               "end needs loop_evasions >= 1, max_photos >= 1, max_seconds > 0 and "
+               "origin_within_photos >= 1",
+               error);
 }
 
 ExploreOptions LoadExploreOptions(const io::YamlField& config) {
@@ -105,10 +109,12 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.verify_new_in_verifying = f->BoolOr("new_in_verifying", o.verify_new_in_verifying);
   }
   if (auto f = config.Optional("photo")) {
-    f->ExpectOnlyKeys({"settle_s", "retakes", "black_level"});
+    f->ExpectOnlyKeys({"settle_s", "retakes", "black_level", "blur_max_edge_px", "retake_empty"});
     if (auto t = f->Optional("settle_s")) o.settle_s = t->Number(0, 5);
     if (auto n = f->Optional("retakes")) o.photo_retakes = n->Integer(0, 10);
     if (auto n = f->Optional("black_level")) o.black_level = n->Integer(0, 255);
+    o.blur_max_edge_px = f->PositiveNumberOr("blur_max_edge_px", o.blur_max_edge_px);
+    o.retake_empty_photos = f->BoolOr("retake_empty", o.retake_empty_photos);
   }
   if (auto f = config.Optional("ultrasonic")) {
     f->ExpectOnlyKeys({"threshold_m", "before_every_advance", "back_off_m", "confirm_readings"});
@@ -147,10 +153,13 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
         f->NonNegativeNumberOr("evasion_position_sd_m", o.evasion_position_sd_m);
   }
   if (auto f = config.Optional("end")) {
-    f->ExpectOnlyKeys({"loop_evasions", "loop_min_area_m2", "max_photos", "max_seconds"});
+    f->ExpectOnlyKeys(
+        {"loop_evasions", "loop_min_area_m2", "max_photos", "max_seconds", "origin_within_photos"});
     if (auto n = f->Optional("loop_evasions")) o.loop_evasions = n->Integer(1, 100);
     o.loop_min_area_m2 = f->NonNegativeNumberOr("loop_min_area_m2", o.loop_min_area_m2);
     if (auto n = f->Optional("max_photos")) o.max_photos = n->Integer(1, 100000);
+    if (auto n = f->Optional("origin_within_photos"))
+      o.origin_within_photos = n->Integer(1, 100000);
     o.max_seconds = f->PositiveNumberOr("max_seconds", o.max_seconds);
   }
   std::string why;

@@ -59,6 +59,12 @@ struct ExploreOptions {
   // nothing.
   int photo_retakes = 2;
   int black_level = 10;
+  // Ours: a photo in which a marker's square has an edge wider than this (pixels,
+  // markers/edge_sharpness.h) came smeared by motion and is taken again too; after the retakes
+  // the smeared markers are left out. Infinity: never.
+  double blur_max_edge_px = std::numeric_limits<double>::infinity();
+  // Ours: a photo that shows no marker is taken once more (a smear can hide every marker).
+  bool retake_empty_photos = false;
 
   // Ultrasonic check (section 3.5.3, state C_c; section 9).
   double ultrasonic_threshold_m = 0.30;
@@ -122,6 +128,11 @@ struct ExploreOptions {
   double loop_min_area_m2 = 0.5;
   int max_photos = 300;
   double max_seconds = 900.0;
+  // Ours: the run stops when this many photos have not founded the map (no origin chosen). A
+  // robot that never finds its origin does not know where it is: it drives by the thesis's
+  // blind steps and arcs, and those touch what they pass (a shadow over the origin marker made
+  // the exploration circle a box, touching it 68 times). The thesis has no such limit.
+  int origin_within_photos = std::numeric_limits<int>::max();
 
   bool IsValid(std::string* error) const;
 };

@@ -39,7 +39,8 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
       LoadExploreOptions(io::YamlField::LoadString("orientation_adjust: {deadband_deg: 4}\n"
                                                    "evasion: {distance_m: 0.4, look_pan_deg: 0}\n"
                                                    "advance: {table_m: [[0.2, 0.1], [0.4, 0.2]]}\n"
-                                                   "end: {loop_evasions: 5}\n"
+                                                   "end: {loop_evasions: 5, "
+                                                   "origin_within_photos: 12}\n"
                                                    "localise: {heading_gate_deg: 30, "
                                                    "against_map: true, origin_max_range_m: 2}\n",
                                                    "explore.yaml"));
@@ -50,6 +51,8 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   ASSERT_EQ(o.advance_table.rows.size(), 2u);
   EXPECT_EQ(o.advance_table.rows[1].amount, 0.2);
   EXPECT_EQ(o.loop_evasions, 5);
+  EXPECT_EQ(o.origin_within_photos, 12);
+  EXPECT_EQ(o.max_photos, ExploreOptions().max_photos);
   EXPECT_NEAR(o.heading_gate_rad, 30.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.match_gate_m, 0.15);
   EXPECT_TRUE(o.against_map);
@@ -63,6 +66,7 @@ TEST(ExploreOptions, BadFilesNameTheField) {
               HasSubstr("advance.table_m"));
   EXPECT_THAT(ErrorOf("evasion: {look_pan_deg: 120}\n"), HasSubstr("look_pan_deg"));
   EXPECT_THAT(ErrorOf("end: {loop_evasions: 0}\n"), HasSubstr("end.loop_evasions"));
+  EXPECT_THAT(ErrorOf("end: {origin_within_photos: 0}\n"), HasSubstr("end.origin_within_photos"));
   EXPECT_THAT(ErrorOf("localise: {heading_gate_deg: 200}\n"),
               HasSubstr("localise.heading_gate_deg"));
   EXPECT_THAT(ErrorOf("localise: {origin_max_range_m: 0}\n"),

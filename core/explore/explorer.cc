@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "core/markers/edge_sharpness.h"
 #include "core/util/log.h"
 
 namespace otslam::explore {
@@ -33,6 +35,21 @@ bool IsBlack(const cv::Mat& image, int level) {
 }
 
 }  // namespace
+
+std::vector<bool> Explorer::Blurred(const cv::Mat& image,
+                                    const std::vector<markers::MarkerDetection>& detections) const {
+  std::vector<bool> blurred(detections.size(), false);
+  if (detections.empty() || !std::isfinite(options_.blur_max_edge_px)) return blurred;
+  cv::Mat grey = image;
+  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  for (size_t i = 0; i < detections.size(); ++i) {
+    const std::optional<double> width = markers::WidestSquareEdgePx(grey, detections[i]);
+    LOG_DEBUG("explore: marker " << detections[i].id << ": widest square edge "
+                                 << width.value_or(-1.0) << " px");
+    blurred[i] = width && *width > options_.blur_max_edge_px;
+  }
+  return blurred;
+}
 
 const char* PoseSourceName(PoseSource source) {
   switch (source) {
@@ -154,6 +171,11 @@ std::optional<std::string> Explorer::EndReason() const {
     return "loop closed: the origin was seen again after " + std::to_string(evasions_) +
            " evasions";
   }
+  if (!T_map_origin_ && photos_ >= options_.origin_within_photos) {
+    return "no origin: none of the first " + std::to_string(photos_) +
+           " photos founded the map (no wall marker in view squarely and near enough: the "
+           "origin marker hidden, in glare or in shadow?); the robot stopped where it stood";
+  }
   if (photos_ >= options_.max_photos) {
     return "budget spent: " + std::to_string(photos_) + " photos";
   }
@@ -178,11 +200,25 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   // photos in order.
   if (photos_ > 0 && !photo_emitted_) Emit(photo_);
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
-  for (int retake = 0; retake < options_.photo_retakes; ++retake) {
+  std::vector<markers::MarkerDetection> detections;
+  std::vector<bool> blurred;
+  for (int retake = 0;; ++retake) {
     const bool late = !shot.ok() && shot.status().code() == hal::StatusCode::kTimeout;
-    if (!late && !(shot.ok() && IsBlack(shot->image, options_.black_level))) break;
+    const bool black = shot.ok() && IsBlack(shot->image, options_.black_level);
+    detections.clear();
+    if (shot.ok() && !black) detections = detect_(shot->image);
+    blurred = shot.ok() ? Blurred(shot->image, detections) : std::vector<bool>();
+    const bool any_blurred = std::find(blurred.begin(), blurred.end(), true) != blurred.end();
+    // A smear can hide every marker: a photo that shows none is taken once more.
+    const bool empty =
+        shot.ok() && !black && detections.empty() && options_.retake_empty_photos && retake == 0;
+    if (!(late || black || any_blurred || empty) || retake == options_.photo_retakes) break;
     LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_ << " "
-                            << (late ? "did not come" : "saw no light") << "; taking it again");
+                            << (late    ? "did not come"
+                                : black ? "saw no light"
+                                : empty ? "showed no marker"
+                                        : "came blurred (a marker's edges smeared)")
+                            << "; taking it again");
     shot = robot_.camera().Capture();
   }
   if (!shot.ok()) return Fail(std::string(StateName(state)) + " (camera)", shot.status());
@@ -193,7 +229,16 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   photo.state = state;
   photo.evasions = evasions_;
   photo.stop = motions_;
-  photo.detections = detect_(shot->image);
+  // Still blurred after the retakes: the smeared markers stay out (their corners moved along
+  // the smear, their poses are off by degrees); the sharp ones count.
+  for (size_t i = 0; i < detections.size(); ++i) {
+    if (blurred[i]) {
+      LOG_WARNING("explore: " << StateName(state) << ": photo " << photo.number << ": marker "
+                              << detections[i].id << " left out, blurred");
+    } else {
+      photo.detections.push_back(detections[i]);
+    }
+  }
   ++photos_;
   LOG_INFO("explore: " << StateName(state) << ": photo " << photo.number << ", "
                        << photo.detections.size() << " markers, pan " << std::lround(pan_rad * kDeg)

@@ -109,6 +109,9 @@ class Explorer {
   bool Evade();
 
   bool Capture(State state, double pan_rad, PhotoRecord& photo);
+  // Which detections' squares have edges wider than ExploreOptions::blur_max_edge_px.
+  std::vector<bool> Blurred(const cv::Mat& image,
+                            const std::vector<markers::MarkerDetection>& detections) const;
   bool Drive(hal::Motion motion, double seconds);
   bool Fail(const std::string& what, const hal::Status& status);
   std::vector<size_t> Emit(const PhotoRecord& photo);
