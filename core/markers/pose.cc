@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -31,19 +32,6 @@ Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& m) {
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   return svd.matrixU() * d * svd.matrixV().transpose();
-}
-
-// Stacked pixel residuals; false if a point is not in front of the camera.
-bool Residuals(const PlanarCorrespondences& points, const Eigen::Matrix3d& r,
-               const Eigen::Vector3d& t, const camera::CameraModel& camera, Eigen::VectorXd* out) {
-  const int n = static_cast<int>(points.marker.size());
-  out->resize(2 * n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = r * points.marker[i] + t;
-    if (!(p.z() > 1e-9)) return false;
-    out->segment<2>(2 * i) = camera.Project(p) - points.pixels[i];
-  }
-  return true;
 }
 
 double RotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -122,11 +110,49 @@ bool PoseOptions::IsValid(std::string* error) const {
 
 PoseOptions DefaultPoseOptions() { return PoseOptions{}; }
 
+bool ReprojectionResiduals(const PlanarCorrespondences& points, const Eigen::Matrix3d& R,
+                           const Eigen::Vector3d& t, const camera::CameraModel& camera,
+                           Eigen::VectorXd* residuals,
+                           Eigen::Matrix<double, Eigen::Dynamic, 6>* jacobian) {
+  const int n = static_cast<int>(points.marker.size());
+  residuals->resize(2 * n);
+  if (jacobian) jacobian->resize(2 * n, 6);
+  const std::array<double, 5>& d = camera.distortion;  // k1 k2 p1 p2 k3
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d q = R * points.marker[i];
+    const Eigen::Vector3d p = q + t;
+    if (!(p.z() > 1e-9)) return false;
+    residuals->segment<2>(2 * i) = camera.Project(p) - points.pixels[i];
+    if (!jacobian) continue;
+    // Pixel <- distorted <- normalised <- camera point <- (w, dt).
+    const double iz = 1.0 / p.z(), x = p.x() * iz, y = p.y() * iz;
+    const double r2 = x * x + y * y;
+    const double radial = 1.0 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+    const double radial_r2 = d[0] + 2.0 * d[1] * r2 + 3.0 * d[4] * r2 * r2;
+    Eigen::Matrix2d distorted;  // d(xd, yd) / d(x, y)
+    distorted(0, 0) = radial + 2.0 * x * x * radial_r2 + 2.0 * d[2] * y + 6.0 * d[3] * x;
+    distorted(0, 1) = 2.0 * x * y * radial_r2 + 2.0 * d[2] * x + 2.0 * d[3] * y;
+    distorted(1, 0) = 2.0 * x * y * radial_r2 + 2.0 * d[2] * x + 2.0 * d[3] * y;
+    distorted(1, 1) = radial + 2.0 * y * y * radial_r2 + 6.0 * d[2] * y + 2.0 * d[3] * x;
+    distorted.row(0) *= camera.fx;
+    distorted.row(1) *= camera.fy;
+    Eigen::Matrix<double, 2, 3> normalised;  // d(x, y) / d(camera point)
+    normalised << iz, 0.0, -x * iz, 0.0, iz, -y * iz;
+    const Eigen::Matrix<double, 2, 3> to_point = distorted * normalised;
+    Eigen::Matrix3d turn;  // d(exp(w) q) / dw at w = 0: -[q]x
+    turn << 0.0, q.z(), -q.y(), -q.z(), 0.0, q.x(), q.y(), -q.x(), 0.0;
+    jacobian->block<2, 3>(2 * i, 0) = to_point * turn;
+    jacobian->block<2, 3>(2 * i, 3) = to_point;
+  }
+  return true;
+}
+
 double ReprojectionRms(const PlanarCorrespondences& points,
                        const Eigen::Isometry3d& T_camera_marker,
                        const camera::CameraModel& camera) {
   Eigen::VectorXd r;
-  if (!Residuals(points, T_camera_marker.linear(), T_camera_marker.translation(), camera, &r)) {
+  if (!ReprojectionResiduals(points, T_camera_marker.linear(), T_camera_marker.translation(),
+                             camera, &r)) {
     return std::numeric_limits<double>::infinity();
   }
   return std::sqrt(r.squaredNorm() / static_cast<double>(points.marker.size()));
@@ -136,39 +162,16 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
                              const camera::CameraModel& camera, int max_iterations) {
   Eigen::Matrix3d r = initial.linear();
   Eigen::Vector3d t = initial.translation();
-  Eigen::VectorXd residual, plus, candidate;
-  if (!Residuals(points, r, t, camera, &residual)) return initial;
+  Eigen::VectorXd residual, candidate;
+  // Left perturbation: R <- exp(w) R, t <- t + dt, differentiated in closed form (forward
+  // differences cost six more projections of every point per iteration).
+  Eigen::Matrix<double, Eigen::Dynamic, 6> jacobian, candidate_jacobian;
+  if (!ReprojectionResiduals(points, r, t, camera, &residual, &jacobian)) return initial;
   double cost = residual.squaredNorm();
   double lambda = 1e-3;
-  const int m = static_cast<int>(residual.size());
-  Eigen::MatrixXd jacobian(m, 6);
-  // Left perturbation: R <- exp(w) R, t <- t + dt. Forward differences, steps well above
-  // rounding and well below the curvature scale (radians; metres relative to the distance): their
-  // error, about step times curvature, is a millionth of the derivative, which changes where LM
-  // converges by far less than the points' noise (central differences cost twice as much).
-  const double step_w = 1e-6, step_t = 1e-6 * std::max(t.norm(), 1e-3);
-  // The small rotation about each axis (the same in every iteration).
-  Eigen::Matrix3d turn[3];
-  for (int k = 0; k < 3; ++k) {
-    turn[k] = Eigen::AngleAxisd(step_w, Eigen::Vector3d::Unit(k)).toRotationMatrix();
-  }
-  auto perturbed = [&](int k, Eigen::VectorXd* out) {
-    Eigen::Matrix3d rk = r;
-    Eigen::Vector3d tk = t;
-    if (k < 3) {
-      rk = turn[k] * r;
-    } else {
-      tk[k - 3] += step_t;
-    }
-    return Residuals(points, rk, tk, camera, out);
-  };
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
-    for (int k = 0; k < 6; ++k) {
-      if (!perturbed(k, &plus)) return initial;
-      jacobian.col(k) = (plus - residual) / (k < 3 ? step_w : step_t);
-    }
-    const Eigen::Matrix<double, 6, 6> jtj = jacobian.transpose() * jacobian;
-    const Eigen::Matrix<double, 6, 1> jtr = jacobian.transpose() * residual;
+    const Eigen::Matrix<double, 6, 6> jtj = jacobian.transpose().lazyProduct(jacobian);
+    const Eigen::Matrix<double, 6, 1> jtr = jacobian.transpose().lazyProduct(residual);
     bool improved = false;
     while (lambda < 1e10) {
       Eigen::Matrix<double, 6, 6> damped = jtj;
@@ -180,11 +183,13 @@ Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::I
                           : Eigen::Matrix3d::Identity()) *
           r;
       const Eigen::Vector3d t_new = t + delta.tail<3>();
-      if (Residuals(points, r_new, t_new, camera, &candidate) && candidate.squaredNorm() < cost) {
+      if (ReprojectionResiduals(points, r_new, t_new, camera, &candidate, &candidate_jacobian) &&
+          candidate.squaredNorm() < cost) {
         const double gain = cost - candidate.squaredNorm();
         r = r_new;
         t = t_new;
         residual.swap(candidate);
+        jacobian.swap(candidate_jacobian);
         cost = residual.squaredNorm();
         lambda = std::max(lambda * 0.1, 1e-9);
         // A step that gains less than 1e-8 of the cost moves the pose by far less than the

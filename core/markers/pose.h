@@ -65,6 +65,15 @@ struct MarkerPose {
 double ReprojectionRms(const PlanarCorrespondences& points,
                        const Eigen::Isometry3d& T_camera_marker, const camera::CameraModel& camera);
 
+// Pixel residuals (projected minus measured; u, v per point) of `points` under the pose (R, t),
+// and into `jacobian`, when given, their derivatives by the left perturbation R <- exp(w) R,
+// t <- t + dt (columns w, dt), in closed form through the lens distortion. False if a point is
+// not in front of the camera.
+bool ReprojectionResiduals(const PlanarCorrespondences& points, const Eigen::Matrix3d& R,
+                           const Eigen::Vector3d& t, const camera::CameraModel& camera,
+                           Eigen::VectorXd* residuals,
+                           Eigen::Matrix<double, Eigen::Dynamic, 6>* jacobian = nullptr);
+
 // Refines a pose by Levenberg-Marquardt on the distorted reprojection error.
 Eigen::Isometry3d RefinePose(const PlanarCorrespondences& points, const Eigen::Isometry3d& initial,
                              const camera::CameraModel& camera, int max_iterations);

@@ -125,6 +125,39 @@ TEST(Pose, FlippedPoseMirrorsTheNormalAboutTheLineOfSight) {
   EXPECT_TRUE(FlippedPose(flipped).isApprox(pose, 1e-12));
 }
 
+// The closed-form derivatives through the lens match central differences of the residuals, for
+// the thesis lens and a strongly distorting one with tangential terms.
+TEST(Pose, ReprojectionJacobianMatchesDifferences) {
+  camera::CameraModel strong = camera::ThesisCamera();
+  strong.distortion = {-0.3, 0.12, 0.004, -0.003, -0.02};
+  for (const camera::CameraModel& camera : {camera::ThesisCamera(), strong}) {
+    const Eigen::Isometry3d pose = MakePose({0.5, -0.4, 0.3}, {0.12, -0.08, 0.6});
+    PlanarCorrespondences points = Project(2, 0.1, pose, camera);
+    for (auto& p : points.pixels) p += Eigen::Vector2d(0.7, -0.4);  // nonzero residuals
+    Eigen::VectorXd residuals, plus, minus;
+    Eigen::Matrix<double, Eigen::Dynamic, 6> jacobian;
+    ASSERT_TRUE(ReprojectionResiduals(points, pose.linear(), pose.translation(), camera, &residuals,
+                                      &jacobian));
+    constexpr double kStep = 1e-6;
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Matrix3d r_plus = pose.linear(), r_minus = pose.linear();
+      Eigen::Vector3d t_plus = pose.translation(), t_minus = pose.translation();
+      if (k < 3) {
+        r_plus = Eigen::AngleAxisd(kStep, Eigen::Vector3d::Unit(k)) * r_plus;
+        r_minus = Eigen::AngleAxisd(-kStep, Eigen::Vector3d::Unit(k)) * r_minus;
+      } else {
+        t_plus[k - 3] += kStep;
+        t_minus[k - 3] -= kStep;
+      }
+      ASSERT_TRUE(ReprojectionResiduals(points, r_plus, t_plus, camera, &plus));
+      ASSERT_TRUE(ReprojectionResiduals(points, r_minus, t_minus, camera, &minus));
+      const Eigen::VectorXd numeric = (plus - minus) / (2 * kStep);
+      EXPECT_LT((jacobian.col(k) - numeric).cwiseAbs().maxCoeff(), 1e-4 * numeric.norm())
+          << "column " << k;
+    }
+  }
+}
+
 TEST(Pose, OptionsAreChecked) {
   std::string why;
   EXPECT_TRUE(DefaultPoseOptions().IsValid(&why));
