@@ -38,6 +38,11 @@ bool FaultOptions::IsValid(std::string* error) const {
   for (double f : {drive.left_speed_factor, drive.right_speed_factor}) {
     if (!(f >= 0.0 && f <= 1.5)) return fail("speed factors must be from 0 to 1.5");
   }
+  for (double f : {drive.left_scrape_n, drive.right_scrape_n}) {
+    // Up to about a wheel's own grip (a quarter of the robot's weight): the wheels' explicit
+    // friction steps stay stable.
+    if (!(f >= 0.0 && f <= 2.0)) return fail("a scrape must be from 0 to 2 N");
+  }
   if (!(battery.sag_per_minute >= 0.0 && battery.sag_per_minute <= 1.0)) {
     return fail("the battery sag must be from 0 to 1 per minute");
   }
@@ -116,12 +121,15 @@ FaultOptions LoadFaultOptions(const io::YamlField& section) {
     }
   }
   if (auto drive = section.Optional("drive")) {
-    drive->ExpectOnlyKeys({"left_speed_factor", "right_speed_factor"});
+    drive->ExpectOnlyKeys(
+        {"left_speed_factor", "right_speed_factor", "left_scrape_n", "right_scrape_n"});
     if (auto v = drive->Optional("left_speed_factor"))
       f.drive.left_speed_factor = v->Number(0, 1.5);
     if (auto v = drive->Optional("right_speed_factor")) {
       f.drive.right_speed_factor = v->Number(0, 1.5);
     }
+    if (auto v = drive->Optional("left_scrape_n")) f.drive.left_scrape_n = v->Number(0, 2);
+    if (auto v = drive->Optional("right_scrape_n")) f.drive.right_scrape_n = v->Number(0, 2);
   }
   if (auto battery = section.Optional("battery")) {
     battery->ExpectOnlyKeys({"sag_per_minute"});

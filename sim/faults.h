@@ -64,6 +64,10 @@ struct DriveFaults {
   // 0 a stalled side.
   double left_speed_factor = 1.0;
   double right_speed_factor = 1.0;
+  // A side's wheels rub on something, newtons against the motion of their contact points: a
+  // wheel touching a wall it runs along, a bent fender on a tyre (SkidSteer::SetScrape).
+  double left_scrape_n = 0.0;
+  double right_scrape_n = 0.0;
 };
 
 struct BatteryFaults {

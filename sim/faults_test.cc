@@ -52,7 +52,7 @@ TEST(Faults, TheSectionReadsEveryFault) {
                                 "    - {shape: foreign, beside: P3, offset: -0.3}\n"
                                 "    - {shape: play, beside: P1, offset: 0.35,\n"
                                 "       size: 0.2}\n"
-                                "  drive: {left_speed_factor: 0.8}\n"
+                                "  drive: {left_speed_factor: 0.8, right_scrape_n: 0.4}\n"
                                 "  battery: {sag_per_minute: 0.1}\n"
                                 "  servo: {jitter_sd_deg: 3}\n",
                                 "scenario.yaml")
@@ -73,6 +73,8 @@ TEST(Faults, TheSectionReadsEveryFault) {
   EXPECT_DOUBLE_EQ(f.posters[1].side_m, 0.2);
   EXPECT_DOUBLE_EQ(f.drive.left_speed_factor, 0.8);
   EXPECT_DOUBLE_EQ(f.drive.right_speed_factor, 1.0);
+  EXPECT_DOUBLE_EQ(f.drive.left_scrape_n, 0.0);
+  EXPECT_DOUBLE_EQ(f.drive.right_scrape_n, 0.4);
   EXPECT_DOUBLE_EQ(f.battery.sag_per_minute, 0.1);
   EXPECT_NEAR(f.servo.jitter_sd_rad, 3 * M_PI / 180, 1e-12);
   EXPECT_TRUE(f.IsValid(nullptr));
@@ -82,6 +84,9 @@ TEST(Faults, BadSectionsNameTheField) {
   EXPECT_THAT(LoadError("faults:\n  camera: {dropped_photo_probability: 1.5}\n"),
               ::testing::HasSubstr("scenario.yaml:2: field 'faults.camera.dropped_photo_"
                                    "probability': expected a number from 0 to 1, got 1.5"));
+  EXPECT_THAT(
+      LoadError("faults:\n  drive: {left_scrape_n: 3}\n"),
+      ::testing::HasSubstr("field 'faults.drive.left_scrape_n': expected a number from 0 to 2"));
   EXPECT_THAT(LoadError("faults:\n  servo: {jitter_deg: 3}\n"),
               ::testing::HasSubstr("field 'faults.servo.jitter_deg': unknown key"));
   EXPECT_THAT(LoadError("faults:\n  ultrasonic: {missed_echo_probability: 0.6,\n"
@@ -158,6 +163,32 @@ TEST(Faults, ASlowerSideCurvesTheRobot) {
   EXPECT_LT(curved.x, straight.x);
   faults.drive = {.left_speed_factor = 0.0, .right_speed_factor = 0.0};
   EXPECT_NEAR(after_forward(faults).x, 0.4, 1e-3);  // both sides stalled
+}
+
+// A wheel touching a wall: the rub on the left wheels drags that side, the robot turns toward
+// it and goes less far; turning in place it turns less.
+TEST(Faults, AScrapeDragsItsSide) {
+  auto after = [](const FaultOptions& faults, Motion motion) {
+    SimRobot robot = MakeRobot(faults);
+    robot.PlaceRobot({0.4, 0.6, 0.0});
+    EXPECT_TRUE(robot.drive().Run(motion, Seconds(0.5)).ok());
+    EXPECT_TRUE(robot.clock().WaitFor(Seconds(0.5)).ok());
+    return robot.ground_truth().pose;
+  };
+  FaultOptions scraping;
+  scraping.drive.left_scrape_n = 1.0;
+  const geometry::Pose2 straight = after({}, Motion::kForward);
+  const geometry::Pose2 dragged = after(scraping, Motion::kForward);
+  EXPECT_GT(dragged.yaw, straight.yaw + 0.05);
+  EXPECT_LT(dragged.x, straight.x - 0.005);
+  const geometry::Pose2 turned = after({}, Motion::kTurnLeft);
+  EXPECT_LT(std::abs(after(scraping, Motion::kTurnLeft).yaw), std::abs(turned.yaw) - 0.05);
+  // Standing still, nothing moves it.
+  SimRobot still = MakeRobot(scraping);
+  still.PlaceRobot({0.4, 0.6, 0.0});
+  ASSERT_TRUE(still.clock().WaitFor(Seconds(1.0)).ok());
+  EXPECT_NEAR(still.ground_truth().pose.x, 0.4, 1e-6);
+  EXPECT_NEAR(still.ground_truth().pose.yaw, 0.0, 1e-6);
 }
 
 TEST(Faults, TheBatterySags) {

@@ -76,6 +76,7 @@ SimRobot::SimRobot(World world, RobotModel model, SimOptions options)
       step_(hal::Seconds(model_.physics_step_s)) {
   assert(model_.IsValid(nullptr));
   assert(options_.IsValid(nullptr));
+  physics_.SetScrape(options_.faults.drive.left_scrape_n, options_.faults.drive.right_scrape_n);
   truth_.world = std::move(world);
   truth_.pose = physics_.Pose();
   truth_.battery_level = battery_.level();

@@ -140,6 +140,11 @@ void SkidSteer::SetDuty(double left, double right) {
   duty_ = {std::clamp(left, -1.0, 1.0), std::clamp(right, -1.0, 1.0)};
 }
 
+void SkidSteer::SetScrape(double left_n, double right_n) {
+  assert(left_n >= 0.0 && right_n >= 0.0);
+  scrape_n_ = {left_n, right_n};
+}
+
 void SkidSteer::Step(double motor_factor) {
   const MotorModel& motor = model_.motor;
   const FrictionModel& friction = model_.friction;
@@ -169,7 +174,10 @@ void SkidSteer::Step(double motor_factor) {
       const double scale = normal / std::sqrt(slip_long * slip_long + slip_lat * slip_lat + eps2);
       const double f_long = -friction.longitudinal * slip_long * scale;
       const double f_lat = -friction.lateral * slip_lat * scale;
-      const double wfx = c * f_long - s * f_lat, wfy = s * f_long + c * f_lat;
+      // The scrape rubs on the point's motion over the ground, not on its slip.
+      const double rub = 0.5 * scrape_n_[side] / std::sqrt(cvx * cvx + cvy * cvy + eps2);
+      const double wfx = c * f_long - s * f_lat - rub * cvx;
+      const double wfy = s * f_long + c * f_lat - rub * cvy;
       fx += wfx;
       fy += wfy;
       torque += rx * wfy - ry * wfx;

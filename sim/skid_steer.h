@@ -42,6 +42,10 @@ class SkidSteer {
 
   // Duty per side in [-1, 1], positive forward; 0 brakes (the driver shorts the motor).
   void SetDuty(double left, double right);
+  // Something rubs on each side's wheels (a wall the robot runs along, a fender on a tyre):
+  // Coulomb friction of this many newtons per side, shared by its two wheels' contact points,
+  // against each point's velocity (regularised like the wheels' slip). Zero by default.
+  void SetScrape(double left_n, double right_n);
   // One fixed step of model.physics_step_s. `motor_factor` scales the motors' supply
   // (Battery::MotorFactor()).
   void Step(double motor_factor);
@@ -71,6 +75,7 @@ class SkidSteer {
   b2Body* chassis_ = nullptr;
   std::vector<std::string> fixture_names_;          // fixture user data is 1 + an index here
   std::array<double, 2> duty_{0.0, 0.0};            // left, right
+  std::array<double, 2> scrape_n_{0.0, 0.0};        // left, right
   std::array<double, 2> side_speed_mps_{0.0, 0.0};  // wheel surface speed per side
   double motor_current_a_ = 0.0;
   int substeps_ = 1;

@@ -98,8 +98,12 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
 // slow-left-side: met on seed 3 only; on seed 1 the robot curves out of sight of the wall
 //   markers, a new marker is placed from dead reckoning and the joint BA leaves one view out
 //   as an outlier, which unlinks half the map (11.0 cm RMS);
-// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help).
+// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help);
+// wheel-scrape-hard (0.6 N on the left wheels): met on no seed, and seeds 1 and 3 collide 25
+//   and 105 times: the dragging side curves the robot off its course faster than the
+//   orientation adjusts bring it back.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("slow-left-side", "servo-jitter"), TestName);
+                         ::testing::Values("slow-left-side", "servo-jitter", "wheel-scrape-hard"),
+                         TestName);
 
 }  // namespace
