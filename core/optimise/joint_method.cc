@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "core/optimise/optimise.h"
@@ -21,6 +22,12 @@ bool JointOptions::IsValid(std::string* error) const {
     return fail("joint optimisation: max_ambiguity must be in (0, 1]");
   }
   if (!(pan_sd_rad >= 0.0)) return fail("joint optimisation: pan_sd_rad must not be negative");
+  if (!(odometry_sd_m >= 0.0) || !(odometry_sd_rad >= 0.0) || !(odometry_above_sigma_m >= 0.0) ||
+      !(min_pixel_sd_px > 0.0)) {
+    return fail(
+        "joint optimisation: odometry_sd_m, odometry_sd_rad and odometry_above_sigma_m must not "
+        "be negative, min_pixel_sd_px must be positive");
+  }
   if (!(outlier_px > 0.0) || outlier_rounds < 0) {
     return fail("joint optimisation: outlier_px must be positive and outlier_rounds not negative");
   }
@@ -44,12 +51,14 @@ ceres::LossFunction* MakeLoss(const JointOptions& o) {
   return nullptr;
 }
 
-// One sigma of each placed marker's floor position from the covariance at the solution, scaled
-// by the residuals' variance (Ceres assumes unit-variance residuals). NaN when the covariance
-// cannot be computed (a marker the data leaves free in some direction).
-void MarkerSigmas(ceres::Problem& problem, const ceres::Solver::Summary& solved,
-                  std::vector<std::array<double, 6>>& blocks, const std::vector<int>& placed,
-                  std::vector<OptimisedMarker>& markers) {
+// One sigma of each placed marker's floor position (by index into `placed`, the origin first and
+// zero) from the covariance at the solution, scaled by the residuals' variance (Ceres assumes
+// unit-variance residuals). NaN when the covariance cannot be computed (a marker the data leaves
+// free in some direction).
+std::vector<Eigen::Vector2d> FloorSigmas(ceres::Problem& problem,
+                                         const ceres::Solver::Summary& solved,
+                                         std::vector<std::array<double, 6>>& blocks,
+                                         const std::vector<int>& placed) {
   ceres::Covariance::Options options;
   options.num_threads = 1;
   ceres::Covariance covariance(options);
@@ -60,17 +69,37 @@ void MarkerSigmas(ceres::Problem& problem, const ceres::Solver::Summary& solved,
   const int dof = solved.num_residuals_reduced - solved.num_effective_parameters_reduced;
   const double variance = dof > 0 ? 2.0 * solved.final_cost / dof : 1.0;
   const bool ok = covariance.Compute(pairs, &problem);
+  std::vector<Eigen::Vector2d> sigmas(placed.size(), Eigen::Vector2d::Zero());
   for (size_t i = 1; i < placed.size(); ++i) {
     double c[36];
     if (!ok ||
         !covariance.GetCovarianceBlock(blocks[placed[i]].data(), blocks[placed[i]].data(), c)) {
-      markers[i].sigma_xy_m.setConstant(std::nan(""));
+      sigmas[i].setConstant(std::nan(""));
       continue;
     }
     // Row-major 6 x 6: the translation's x and y are parameters 3 and 4.
-    markers[i].sigma_xy_m =
+    sigmas[i] =
         Eigen::Vector2d(std::sqrt(c[3 * 6 + 3] * variance), std::sqrt(c[4 * 6 + 4] * variance));
   }
+  return sigmas;
+}
+
+// The largest of the sigmas; infinite when one could not be computed.
+double LargestSigma(const std::vector<Eigen::Vector2d>& sigmas) {
+  double largest = 0.0;
+  for (const Eigen::Vector2d& s : sigmas) {
+    if (!s.allFinite()) return std::numeric_limits<double>::infinity();
+    largest = std::max(largest, s.maxCoeff());
+  }
+  return largest;
+}
+
+std::vector<int> PlacedNodes(const std::vector<bool>& linked) {
+  std::vector<int> placed;
+  for (int n = 0; n < static_cast<int>(linked.size()); ++n) {
+    if (linked[n]) placed.push_back(n);
+  }
+  return placed;
 }
 
 // The views whose nodes a chain of shared stops links to the origin, and those nodes.
@@ -83,6 +112,47 @@ std::vector<View> LinkedViews(const std::vector<View>& views, int n_nodes,
     if ((*linked)[v.node]) out.push_back(v);
   }
   return out;
+}
+
+// Where a marker starts: the map's floor position (the mean of its sightings) with the height
+// and rotation of its least ambiguous sighting. The map keeps the latest sighting's rotation,
+// which may be a far view face on whose planar pose took the wrong one of its two solutions
+// (off by tens of degrees), and the solver started from it may settle in the wrong minimum.
+Eigen::Isometry3d StartingPose(const map::MarkerNode& node) {
+  if (node.key == 0 || node.observations.empty()) return node.T_map_marker;
+  const map::Observation* best = &node.observations.front();
+  for (const map::Observation& o : node.observations) {
+    if (o.ambiguity < best->ambiguity) best = &o;
+  }
+  Eigen::Isometry3d pose = best->T_map_marker;
+  pose.translation().head<2>() = node.xy();
+  return pose;
+}
+
+// One OdometryPrior between each pair of consecutive stops in the problem. Stops without views
+// between them widen the deviation as a random walk would (by the root of the steps).
+void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3>>& robot,
+                       const std::vector<std::array<double, 3>>& initial_robot,
+                       const JointOptions& options, double pixel_sd_px, ceres::LossFunction* loss) {
+  int previous = -1;
+  for (int s = 0; s < static_cast<int>(robot.size()); ++s) {
+    if (!problem.HasParameterBlock(robot[s].data())) continue;
+    if (previous >= 0) {
+      const std::array<double, 3>& a = initial_robot[previous];
+      const std::array<double, 3>& b = initial_robot[s];
+      const double c = std::cos(a[2]), sn = std::sin(a[2]);
+      const double dx = b[0] - a[0], dy = b[1] - a[1];
+      const Eigen::Vector3d measured(c * dx + sn * dy, -sn * dx + c * dy,
+                                     geometry::WrapAngle(b[2] - a[2]));
+      const double steps = std::sqrt(static_cast<double>(s - previous));
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<OdometryPrior, 3, 3, 3>(
+              new OdometryPrior{measured, options.odometry_sd_m * steps / pixel_sd_px,
+                                options.odometry_sd_rad * steps / pixel_sd_px}),
+          loss, robot[previous].data(), robot[s].data());
+    }
+    previous = s;
+  }
 }
 
 // No view left that places anything relative to the origin (every view of the origin ambiguous,
@@ -131,8 +201,9 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     const geometry::Pose2& r = map.Photos()[start_photo[s]].robot;
     robot[s] = {r.x, r.y, r.yaw};
   }
+  const std::vector<std::array<double, 3>> initial_robot = robot;
   std::vector<std::array<double, 6>> marker(n_nodes);
-  for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(map.Nodes()[n].T_map_marker);
+  for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(StartingPose(map.Nodes()[n]));
 
   std::vector<double> pan_error(n_photos, 0.0);
   auto camera_from_marker = [&](const View& v) {
@@ -157,8 +228,17 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   std::unique_ptr<ceres::Problem> problem;
   ceres::Solver::Summary solved;
-  int iterations = 0, outliers = 0;
-  for (int round = 0;; ++round) {
+  int iterations = 0, outliers = 0, removals = 0;
+  // The pixels' noise, one standard deviation, as the last solution's residuals show it: the
+  // odometry prior counts in the pixels' units, so its weight against them is that of its
+  // deviations against the pixels' (a detector good to a tenth of a pixel outweighs it tenfold).
+  // Unknown until the views alone have been solved once.
+  double pixel_sd_px = 0.0;
+  const bool use_odometry = options.odometry_sd_m > 0.0 && options.odometry_sd_rad > 0.0;
+  std::unique_ptr<ceres::LossFunction> odometry_loss;
+  std::vector<Eigen::Vector2d> sigmas;  // of the placed markers at the last solution, if known
+  for (;;) {
+    sigmas.clear();
     problem = std::make_unique<ceres::Problem>(problem_options);
     for (const View& v : views) {
       const Eigen::Isometry3d T_camera_base =
@@ -181,6 +261,13 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
         problem->SetParameterBlockConstant(&pan_error[p]);
       }
     }
+    const bool with_odometry = use_odometry && pixel_sd_px > 0.0;
+    if (with_odometry) {
+      // Beyond one deviation linear: a stop the robot relocalised at (its estimate jumped) pulls
+      // no harder than one a deviation off.
+      odometry_loss = std::make_unique<ceres::HuberLoss>(pixel_sd_px);
+      AddOdometryPriors(*problem, robot, initial_robot, options, pixel_sd_px, odometry_loss.get());
+    }
     // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
     // marker's floor position and rotation are held (they define M). Its height is not a gauge
     // freedom: the robots stand on the floor, and the first sighting's height (from one noisy
@@ -188,16 +275,29 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     problem->SetManifold(marker[0].data(), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
     ceres::Solve(solver, problem.get(), &solved);
     iterations += solved.num_successful_steps + solved.num_unsuccessful_steps;
-    if (round == options.outlier_rounds) break;
     // A view the solution explains this badly is a wrong association (a marker taken for
     // another of its ID) or a bad detection: the robust loss only tempers its pull on the map.
     std::vector<View> kept;
-    for (const View& v : views) {
-      if (ReprojectionRms({v}, camera, points, camera_from_marker) <= options.outlier_px) {
-        kept.push_back(v);
+    if (removals < options.outlier_rounds) {
+      for (const View& v : views) {
+        if (ReprojectionRms({v}, camera, points, camera_from_marker) <= options.outlier_px) {
+          kept.push_back(v);
+        }
       }
+    } else {
+      kept = views;
     }
-    if (kept.size() == views.size()) break;
+    if (kept.size() == views.size()) {
+      if (with_odometry || !use_odometry) break;
+      // Do the views alone pin every marker down? Where they do, the robot's estimate of its
+      // motion (a few centimetres off per stop) would only blur them.
+      sigmas = FloorSigmas(*problem, solved, marker, PlacedNodes(linked));
+      if (LargestSigma(sigmas) <= options.odometry_above_sigma_m) break;
+      pixel_sd_px = std::max(ReprojectionRms(views, camera, points, camera_from_marker),
+                             options.min_pixel_sd_px);
+      continue;  // again, with the odometry
+    }
+    ++removals;
     outliers += static_cast<int>(views.size() - kept.size());
     views = LinkedViews(kept, n_nodes, stop_of_photo, n_stops, &linked);
     if (views.empty()) return Unanchored(map, dropped, outliers);
@@ -214,10 +314,8 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   summary.rms_final_px = ReprojectionRms(views, camera, points, camera_from_marker);
   summary.rms_final_map_px = summary.rms_final_px;
 
-  std::vector<int> placed;
   for (int n = 0; n < n_nodes; ++n) {
     if (linked[n]) {
-      placed.push_back(n);
       result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
                                 FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
     } else {
@@ -232,7 +330,8 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     result.robot[p] = {r[0], r[1], geometry::WrapAngle(r[2])};
   }
   if (options.compute_uncertainty) {
-    MarkerSigmas(*problem, solved, marker, placed, result.markers);
+    if (sigmas.empty()) sigmas = FloorSigmas(*problem, solved, marker, PlacedNodes(linked));
+    for (size_t i = 0; i < sigmas.size(); ++i) result.markers[i].sigma_xy_m = sigmas[i];
   }
   FinishSigmas(summary, result.markers);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -95,6 +95,22 @@ struct JointOptions {
   // commanded angle with this prior (it weighs as much as one pixel of reprojection). An SG90
   // hobby servo, as on the K0073, misses by about a degree. 0 holds the pan as commanded.
   double pan_sd_rad = 1.0 * M_PI / 180.0;
+  // The robot's estimated motion between consecutive stops of the problem (the map's poses),
+  // one standard deviation per stop: a prior on each pair of stops, beyond one deviation counted
+  // linearly (Huber). It only couples stops the views already put in the problem; it places no
+  // marker. The views are solved alone first; only when they leave some marker's floor position
+  // more uncertain than `odometry_above_sigma_m` (one sigma, from the covariance) is the prior
+  // added and the problem solved again: in a loop whose only views linking two parts of the map
+  // are far ones, the map's turn about the origin is barely in the pixels (L-room, seed 9: the
+  // views alone turned it 7 degrees, 16 cm RMS against 2.4 cm as built). The prior then counts
+  // against the pixels as its deviations against theirs, the views' residual RMS (at least
+  // `min_pixel_sd_px`) taken as the pixels' deviation. The defaults: the 68th percentile of the
+  // map's stop-to-stop motion error on the L-room runs (1.3 cm, 0.65 degrees, seeds 1-10).
+  // 0 (either) leaves the prior out.
+  double odometry_sd_m = 0.01;
+  double odometry_sd_rad = 0.5 * M_PI / 180.0;
+  double odometry_above_sigma_m = 0.10;
+  double min_pixel_sd_px = 0.05;
   // After a solution, views whose reprojection RMS exceeds `outlier_px` are left out and the
   // rest solved again, at most `outlier_rounds` times. Good views end within a pixel.
   double outlier_px = 3.0;

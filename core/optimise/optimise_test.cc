@@ -2,9 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <random>
+#include <sstream>
 
+#include "core/map/map_file.h"
+#include "core/map/map_picture.h"
 #include "core/map/synthetic_scene.h"
 
 namespace otslam::optimise {
@@ -362,6 +368,101 @@ TEST(Optimise, AmbiguousViewsAreLeftOut) {
   JointOptions keep_all;
   keep_all.max_ambiguity = 1.0;
   EXPECT_EQ(OptimiseJoint(map, scene.options.camera, keep_all).summary.dropped_ambiguous, 0);
+}
+
+// A real map: scenarios/l-room-loop.yaml, seed 9, built by the whole pipeline in the simulator
+// (tests/data/optimise/l-room-seed9), with the true markers in its frame. Its loop re-sees the
+// origin only from 3.6 m away and nothing else links the first stops to the rest, so the views
+// alone barely fix the map's turn about the origin: solved alone they turned it 7 degrees (16 cm
+// RMS against 2.4 cm as built). The robot's motion between stops, added because the views leave
+// markers uncertain by more than 10 cm, holds it.
+struct FloorErrors {
+  double rms = 0.0, max = 0.0;
+  int unmatched = 0;  // markers with no true one of their ID within 0.3 m
+};
+
+FloorErrors AgainstTruth(const std::vector<std::pair<int, Eigen::Vector2d>>& truth,
+                         const std::vector<std::pair<int, Eigen::Vector2d>>& placed) {
+  FloorErrors e;
+  int n = 0;
+  for (const auto& [id, xy] : placed) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& [true_id, true_xy] : truth) {
+      if (true_id == id) nearest = std::min(nearest, (xy - true_xy).norm());
+    }
+    if (nearest > 0.3) {
+      ++e.unmatched;
+      continue;
+    }
+    e.rms += nearest * nearest;
+    e.max = std::max(e.max, nearest);
+    ++n;
+  }
+  e.rms = n ? std::sqrt(e.rms / n) : 0.0;
+  return e;
+}
+
+TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
+  const std::filesystem::path data =
+      std::filesystem::path(OTSLAM_SOURCE_DIR) / "tests/data/optimise/l-room-seed9";
+  const map::MarkerMap map = map::LoadMap(data / "map.json");
+  std::vector<std::pair<int, Eigen::Vector2d>> truth;
+  std::ifstream in(data / "true_markers.txt");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    int id = 0;
+    Eigen::Vector2d xy;
+    fields >> id >> xy.x() >> xy.y();
+    truth.emplace_back(id, xy);
+  }
+  ASSERT_EQ(truth.size(), 27u);  // worlds/l-room.yaml: 19 wall markers, 8 on the boxes
+  const auto floor_of = [](const std::vector<map::MapMarker>& markers) {
+    std::vector<std::pair<int, Eigen::Vector2d>> out;
+    for (const map::MapMarker& m : markers) {
+      out.emplace_back(m.id, m.T_map_marker.translation().head<2>());
+    }
+    return out;
+  };
+  const camera::CameraModel camera = camera::ThesisCamera();
+  JointOptions options;
+  options.max_ambiguity = 1.0;  // as `otslam run` does
+  JointOptions views_only = options;
+  views_only.odometry_sd_m = 0.0;
+  const OptimisedMap alone = OptimiseJoint(map, camera, views_only);
+  const OptimisedMap result = OptimiseJoint(map, camera, options);
+  const FloorErrors built = AgainstTruth(truth, floor_of(map::MapMarkers(map)));
+  const FloorErrors turned = AgainstTruth(truth, floor_of(alone.AsMapMarkers()));
+  const FloorErrors held = AgainstTruth(truth, floor_of(result.AsMapMarkers()));
+  // Measured: as built 2.4 / 4.8 cm; views alone 16.2 / 28.3 cm (5 markers beyond 0.3 m) and a
+  // largest sigma of 23 cm; held 1.6 / 3.2 cm.
+  EXPECT_EQ(built.unmatched, 0);
+  EXPECT_GT(turned.unmatched + (turned.rms > 0.1), 0) << "the views alone no longer turn it";
+  EXPECT_GT(std::max(alone.summary.max_sigma_thesis_x_m, alone.summary.max_sigma_thesis_z_m), 0.1);
+  EXPECT_EQ(held.unmatched, 0);
+  EXPECT_LE(held.rms, 0.02);
+  EXPECT_LE(held.max, 0.05);
+  EXPECT_LE(held.rms, built.rms);
+  EXPECT_LE(held.max, built.max);
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  EXPECT_EQ(result.summary.markers, static_cast<int>(map.Nodes().size()));
+}
+
+// Where the views pin every marker (the thesis arena), the robot's motion is left out: the result
+// is the views' alone, to the last bit.
+TEST(Optimise, JointLeavesTheOdometryOutWhereTheViewsSuffice) {
+  const SyntheticScene scene = map::MakeScene(SceneOptions{});
+  const map::MarkerMap map = map::BuildMap(scene);
+  JointOptions views_only;
+  views_only.odometry_sd_m = 0.0;
+  const OptimisedMap alone = OptimiseJoint(map, scene.options.camera, views_only);
+  const OptimisedMap result = OptimiseJoint(map, scene.options.camera);
+  ASSERT_EQ(result.markers.size(), alone.markers.size());
+  EXPECT_EQ(result.summary.iterations, alone.summary.iterations);
+  for (size_t i = 0; i < result.markers.size(); ++i) {
+    EXPECT_EQ(result.markers[i].T_map_marker.translation(),
+              alone.markers[i].T_map_marker.translation());
+  }
 }
 
 }  // namespace

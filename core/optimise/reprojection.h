@@ -116,6 +116,29 @@ struct PanErrorPrior {
   }
 };
 
+// The robot's own estimate of its motion from one stop to the next (the map's poses of both,
+// which dead reckoning carried from stop to stop): the pose of `to` in the frame of `from`,
+// against the measured [dx, dy, dyaw], in standard deviations. The views alone leave the map's
+// turn about a marker free when the only views linking two parts of it are far (a far marker's
+// facing is barely in its pixels); this holds it where the robot knew how far it turned.
+struct OdometryPrior {
+  Eigen::Vector3d measured;  // metres, metres, radians, in the `from` stop's base frame
+  double sd_m;
+  double sd_rad;
+  template <typename T>
+  bool operator()(const T* from, const T* to, T* residual) const {
+    using std::cos, std::sin;
+    const T c = cos(from[2]), s = sin(from[2]);
+    const T dx = to[0] - from[0], dy = to[1] - from[1];
+    residual[0] = (c * dx + s * dy - measured.x()) / sd_m;
+    residual[1] = (-s * dx + c * dy - measured.y()) / sd_m;
+    // The turn's difference, wrapped into (-pi, pi] (atan2 keeps it smooth for Ceres's Jets).
+    const T turn = to[2] - from[2] - measured.z();
+    residual[2] = atan2(sin(turn), cos(turn)) / sd_rad;
+    return true;
+  }
+};
+
 // Angle-axis and translation of an isometry, and back.
 std::array<double, 6> ToPoseBlock(const Eigen::Isometry3d& pose);
 Eigen::Isometry3d FromPoseBlock(const double block[6]);
