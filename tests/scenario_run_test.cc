@@ -118,8 +118,9 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // Disabled: seed 1 (the scenario's) touches box b1 once (0.04 m/s, the loop's west leg) and its
 // joint map is 2.3 / 8.3 cm. The scenario now localises against the whole map and takes its
 // origin from within 2 m (scenarios/l-room-loop.yaml); over seeds 1-10 (README, "Scenario
-// runs") the estimate follows the truth far better than before, but the joint BA misplaces
-// some maps that were built well, and a few seeds still lose their way. README, "Scenario runs".
+// runs") the estimate follows the truth far better than before and the joint BA no longer
+// turns maps its views leave loose (core/optimise: the odometry prior), but 7 of 10 seeds still
+// miss the 2 / 5 cm bars or touch something. README, "Scenario runs".
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
