@@ -22,8 +22,8 @@ struct RunRequest {
   std::string robot_host;
   int control_port = 0, vision_port = 0;
   double reply_timeout_s = 0.0;  // 0: the remote backend's default
-  bool resume = false;   // go on from DIR/map.json
-  bool progress = true;  // a progress bar when stderr is a terminal
+  bool resume = false;           // go on from DIR/map.json
+  bool progress = true;          // a progress bar when stderr is a terminal
 };
 
 // The backend's options from the request: the scenario as its file, the seed, robotd's address.
