@@ -9,10 +9,10 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/io/atomic_file.h"
+#include "core/io/cairo_image.h"
 #include "core/io/png.h"
 
 namespace otslam::map {
@@ -335,11 +335,6 @@ Plot PlotFor(int width_px, const std::vector<const std::vector<MapMarker>*>& lay
   return Plot(width_px, lo, hi);
 }
 
-cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 // Runs `draw` on a white PNG and an SVG page of the plot's size and writes both atomically.
 void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
             const std::filesystem::path& png, const std::filesystem::path& svg) {
@@ -356,20 +351,16 @@ void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
     cairo_surface_t* surface =
         cairo_image_surface_create(CAIRO_FORMAT_RGB24, plot.width(), plot.height());
     paint(surface);
-    cairo_surface_flush(surface);
-    // RGB24 is 32-bit native-endian xRGB: B, G, R, unused in memory. Encoded fast (cairo's own
-    // PNG writer has no choice: a tenth of a simulated run went into compressing pictures).
-    const cv::Mat bgrx(plot.height(), plot.width(), CV_8UC4, cairo_image_surface_get_data(surface),
-                       static_cast<size_t>(cairo_image_surface_get_stride(surface)));
-    cv::Mat bgr;
-    cv::cvtColor(bgrx, bgr, cv::COLOR_BGRA2BGR);
+    // Encoded fast (cairo's own PNG writer has no choice: a tenth of a simulated run went into
+    // compressing pictures).
+    const cv::Mat bgr = io::CairoImagePixels(surface, CV_8UC3);
     cairo_surface_destroy(surface);
     io::WriteFileAtomically(png, io::EncodePng(bgr, io::PngCompression::kFast));
   }
   if (!svg.empty()) {
     std::string bytes;
-    cairo_surface_t* surface =
-        cairo_svg_surface_create_for_stream(AppendToString, &bytes, plot.width(), plot.height());
+    cairo_surface_t* surface = cairo_svg_surface_create_for_stream(io::AppendToString, &bytes,
+                                                                   plot.width(), plot.height());
     paint(surface);
     cairo_surface_finish(surface);
     cairo_surface_destroy(surface);

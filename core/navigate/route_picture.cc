@@ -6,18 +6,11 @@
 #include <string>
 
 #include "core/io/atomic_file.h"
+#include "core/io/cairo_image.h"
+#include "core/io/png.h"
 #include "core/map/frames.h"
 
 namespace otslam::navigate {
-namespace {
-
-cairo_status_t Append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-}  // namespace
-
 void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
                        const std::filesystem::path& png) {
   const double scale = picture.pixels_per_metre;
@@ -141,10 +134,9 @@ void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
   cairo_move_to(cr, 10, top + plot_h + 31);
   cairo_show_text(cr, "orange: stops as estimated | green: true path | red: goal, 10 cm circle");
   cairo_destroy(cr);
-  std::string bytes;
-  cairo_surface_write_to_png_stream(surface, Append, &bytes);
+  const cv::Mat bgr = io::CairoImagePixels(surface, CV_8UC3);
   cairo_surface_destroy(surface);
-  io::WriteFileAtomically(png, bytes);
+  io::WriteFileAtomically(png, io::EncodePng(bgr, io::PngCompression::kFast));
 }
 
 }  // namespace otslam::navigate

@@ -8,10 +8,10 @@
 #include <cassert>
 #include <cctype>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
+#include "core/io/cairo_image.h"
 #include "core/io/png.h"
 
 namespace otslam::print {
@@ -108,18 +108,13 @@ void DrawPage(cairo_surface_t* surface, const Page& page, double units_per_metre
   }
 }
 
-cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 std::string VectorDocument(const Page& page, PageFormat format) {
   std::string bytes;
   const double width = page.width_m * kPointsPerMetre, height = page.height_m * kPointsPerMetre;
   cairo_surface_t* surface =
       format == PageFormat::kPdf
-          ? cairo_pdf_surface_create_for_stream(AppendToString, &bytes, width, height)
-          : cairo_svg_surface_create_for_stream(AppendToString, &bytes, width, height);
+          ? cairo_pdf_surface_create_for_stream(io::AppendToString, &bytes, width, height)
+          : cairo_svg_surface_create_for_stream(io::AppendToString, &bytes, width, height);
   if (format == PageFormat::kSvg) {
     // Width and height in points ("pt"), so viewers and printers know the true size.
     cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
@@ -165,11 +160,7 @@ cv::Mat RasterisePage(const Page& page, double dots_per_inch) {
   const int height = static_cast<int>(std::ceil(page.height_m * pixels_per_metre - 1e-6));
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
   DrawPage(surface, page, pixels_per_metre);
-  cairo_surface_flush(surface);
-  const cv::Mat bgrx(height, width, CV_8UC4, cairo_image_surface_get_data(surface),
-                     static_cast<size_t>(cairo_image_surface_get_stride(surface)));
-  cv::Mat grey;
-  cv::cvtColor(bgrx, grey, cv::COLOR_BGRA2GRAY);
+  cv::Mat grey = io::CairoImagePixels(surface, CV_8UC1);
   cairo_surface_destroy(surface);
   return grey;
 }
