@@ -344,16 +344,32 @@ void Explorer::CheckOrientation(Facts& facts) {
     // differ from Table 3.3 with the battery and the floor.
     const double turned = std::abs(*error_before_adjust_ - error);
     const double table = options_.turn_table.AmountFor(options_.orientation_turn_s);
-    if (turned < 3.0 * table) measured_turn_rad_ = turned;
+    if (turned < 3.0 * table) measured_turn_rad_[orientation_turn_sign_ > 0] = turned;
     error_before_adjust_.reset();
   }
+  // What the straight motions since the last facing measurement turned the robot (its facing
+  // error grows as the robot turns left); a reference on another wall says nothing.
+  const double drifted =
+      facing_before_straight_ ? error - *facing_before_straight_ - turned_since_facing_rad_ : 0.0;
+  if (facing_before_straight_ && only_straight_since_facing_ &&
+      std::abs(drifted) < AdvanceDrift::kMaxTurnRad) {
+    advance_drift_.Add(drifted, straight_since_facing_m_);
+    LOG_INFO("explore: C_e: " << straight_since_facing_m_ << " m straight turned the robot "
+                              << drifted * kDeg << " deg; drift "
+                              << advance_drift_.RatePerM().value_or(0.0) * kDeg << " deg/m ("
+                              << advance_drift_.samples() << " samples)");
+  }
+  facing_before_straight_ = error;
+  straight_since_facing_m_ = 0.0;
+  turned_since_facing_rad_ = 0.0;
+  only_straight_since_facing_ = true;
   // Bang-bang that never makes things worse: a turn of `step` only reduces the error when the
   // error exceeds half the step, so the robot does not swing across the dead band for ever.
-  const double step =
-      measured_turn_rad_.value_or(options_.turn_table.AmountFor(options_.orientation_turn_s));
+  const int sign = error > 0.0 ? -1 : +1;  // positive error: turn right
+  const double step = AdjustTurnRad(sign);
   if (std::abs(error) <= std::max(options_.orientation_deadband_rad, 0.5 * step)) return;
   facts.orientation_adjust = true;
-  orientation_turn_sign_ = error > 0.0 ? -1 : +1;  // positive error: turn right
+  orientation_turn_sign_ = sign;
   pending_error_ = error;
   LOG_INFO("explore: C_e: reference turned by " << error * kDeg << " deg: adjust");
 }
@@ -495,6 +511,17 @@ void Explorer::GrowUncertainty(double turn_rad, double advance_m) {
       std::abs(advance_m) * (options_.advance_sd_per_m + predicted_yaw_sd_rad_);
 }
 
+double Explorer::AdjustTurnRad(int sign) const {
+  return measured_turn_rad_[sign > 0].value_or(
+      options_.turn_table.AmountFor(options_.orientation_turn_s));
+}
+
+geometry::Pose2 Explorer::Straight(double signed_m) const {
+  // The heading changes evenly along the way: half of it before the chord, half after.
+  const double half_turn = 0.5 * advance_drift_.RatePerM().value_or(0.0) * signed_m;
+  return geometry::Pose2{0.0, 0.0, half_turn} * geometry::Pose2{signed_m, 0.0, half_turn};
+}
+
 void Explorer::Localise(PhotoRecord& photo) {
   const bool first_fix = !T_map_origin_;
   if (!T_map_origin_ && photo.reference &&
@@ -621,6 +648,12 @@ bool Explorer::Drive(hal::Motion motion, double seconds) {
   hal::Status status = robot_.drive().Run(motion, hal::Seconds(seconds));
   if (!status.ok()) return Fail(std::string("motion ") + hal::MotionName(motion), status);
   moved_since_localised_ = true;
+  if (motion == hal::Motion::kForward || motion == hal::Motion::kBackward) {
+    const double metres = options_.advance_table.AmountFor(seconds);
+    straight_since_facing_m_ += motion == hal::Motion::kForward ? metres : -metres;
+  } else {
+    only_straight_since_facing_ = false;
+  }
   ++motions_;
   status = robot_.clock().WaitFor(hal::Seconds(options_.settle_s));
   return status.ok() || Fail("waiting for the robot to settle", status);
@@ -634,8 +667,7 @@ bool Explorer::OrientationAdjust() {
   // Dead reckoning with what an adjust turned when it was last measured (CheckOrientation): a
   // few adjusts in a row at the table's angle put the heading off by more than the gates allow.
   if (predicted_base_) {
-    const double turned =
-        measured_turn_rad_.value_or(options_.turn_table.AmountFor(options_.orientation_turn_s));
+    const double turned = AdjustTurnRad(orientation_turn_sign_);
     predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, orientation_turn_sign_ * turned};
     GrowUncertainty(turned, 0.0);
   }
@@ -667,9 +699,9 @@ bool Explorer::LateralAdjust() {
     return false;
   }
   if (predicted_base_) {
-    predicted_base_ =
-        *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
-        geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, -sign * angle};
+    predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, sign * angle} *
+                      Straight(options_.advance_table.AmountFor(seconds)) *
+                      geometry::Pose2{0.0, 0.0, -sign * angle};
     GrowUncertainty(angle, options_.advance_table.AmountFor(seconds));
     GrowUncertainty(angle, 0.0);
   }
@@ -690,10 +722,31 @@ bool Explorer::Advance() {
                                     *range_m_ - options_.ultrasonic_threshold_m));
   }
   seconds = std::min(seconds, options_.advance_max_s);
+  // Advances that curve (a side slow or dragging) by more than half an adjust turn would end
+  // off course by more than the turn that corrects it: one adjust turn against the drift
+  // first. It counts in the next drift sample as the turn it was taken for.
+  const double drift_rad =
+      advance_drift_.RatePerM().value_or(0.0) * options_.advance_table.AmountFor(seconds);
+  const int against = drift_rad > 0.0 ? -1 : +1;
+  if (std::abs(drift_rad) > 0.5 * AdjustTurnRad(against)) {
+    const bool only_straight = only_straight_since_facing_;
+    const double turn = against * AdjustTurnRad(against);
+    LOG_INFO("explore: C_l: the advance will curve " << drift_rad * kDeg << " deg: turning "
+                                                     << turn * kDeg << " deg first");
+    if (!Drive(against > 0 ? hal::Motion::kTurnLeft : hal::Motion::kTurnRight,
+               options_.orientation_turn_s)) {
+      return false;
+    }
+    only_straight_since_facing_ = only_straight;
+    turned_since_facing_rad_ += turn;
+    if (predicted_base_) {
+      predicted_base_ = *predicted_base_ * geometry::Pose2{0.0, 0.0, turn};
+      GrowUncertainty(turn, 0.0);
+    }
+  }
   if (!Drive(hal::Motion::kForward, seconds)) return false;
   if (predicted_base_) {
-    predicted_base_ =
-        *predicted_base_ * geometry::Pose2{options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+    predicted_base_ = *predicted_base_ * Straight(options_.advance_table.AmountFor(seconds));
     GrowUncertainty(0.0, options_.advance_table.AmountFor(seconds));
   }
   return true;
@@ -708,8 +761,7 @@ bool Explorer::BackOff() {
   LOG_INFO("explore: C_m: ultrasonic " << *range << " m: back off " << seconds << " s");
   if (!Drive(hal::Motion::kBackward, seconds)) return false;
   if (predicted_base_) {
-    predicted_base_ =
-        *predicted_base_ * geometry::Pose2{-options_.advance_table.AmountFor(seconds), 0.0, 0.0};
+    predicted_base_ = *predicted_base_ * Straight(-options_.advance_table.AmountFor(seconds));
     GrowUncertainty(0.0, options_.advance_table.AmountFor(seconds));
   }
   return true;

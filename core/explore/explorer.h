@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/explore/advance_drift.h"
 #include "core/explore/explore_options.h"
 #include "core/explore/loop_area.h"
 #include "core/explore/states.h"
@@ -127,6 +128,11 @@ class Explorer {
   // Dead reckoning's uncertainty after a motion: `advance_m` driven (either way) after turning
   // by `turn_rad` in place.
   void GrowUncertainty(double turn_rad, double advance_m);
+  // Dead reckoning of a straight motion of `signed_m` (negative backward), curved by the drift
+  // learned so far.
+  geometry::Pose2 Straight(double signed_m) const;
+  // One adjust turn's angle toward `sign` (+1 left), as last measured, else Table 3.3's.
+  double AdjustTurnRad(int sign) const;
   bool MeasureRange(const char* why, std::optional<double>* distance_m);
   bool BackOff();
   void MeasureEvasion(double heading_error_rad);
@@ -162,7 +168,18 @@ class Explorer {
   int orientation_turn_sign_ = 0;              // +1: turn left, -1: turn right
   double pending_error_ = 0.0;                 // the facing error the adjust answers
   std::optional<double> error_before_adjust_;  // set right after an adjust, until the next motion
-  std::optional<double> measured_turn_rad_;    // what one adjust turn did, last measured
+  // What one adjust turn did, last measured, right and left: a dragging side turns less
+  // toward itself.
+  std::optional<double> measured_turn_rad_[2];
+  AdvanceDrift advance_drift_;
+  // The facing error of the last photo that measured one (straight ahead, a reference in
+  // view), the signed distance driven straight since, the turns made against the drift since,
+  // and whether nothing else was done since (then the next facing error is a sample for
+  // advance_drift_).
+  std::optional<double> facing_before_straight_;
+  double straight_since_facing_m_ = 0.0;
+  double turned_since_facing_rad_ = 0.0;
+  bool only_straight_since_facing_ = true;
 };
 
 }  // namespace otslam::explore
