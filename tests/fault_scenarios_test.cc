@@ -89,21 +89,17 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          ::testing::Values("missed-echoes", "spurious-echoes", "black-photos",
                                            "dropped-photos", "battery-sag", "dead-camera", "glare",
                                            "shadow", "false-posters", "motion-blur", "origin-glare",
-                                           "origin-shadow"),
+                                           "origin-shadow", "wheel-scrape", "wheel-scrape-hard",
+                                           "slow-left-side"),
                          TestName);
 
 // Disabled: faults the exploration does not cope with yet, kept so that
 // `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
 // (docs/reliability.md has seeds 1-3 of each, release build, 14 Dec 2026):
-// slow-left-side: met on seed 3 only; on seed 1 the robot curves out of sight of the wall
-//   markers, a new marker is placed from dead reckoning and the joint BA leaves one view out
-//   as an outlier, which unlinks half the map (11.0 cm RMS);
-// servo-jitter: met on seeds 1 and 3; seed 2 3.3 cm RMS (the BA's pan estimate does not help);
-// wheel-scrape-hard (0.6 N on the left wheels): met on no seed, and seeds 1 and 3 collide 25
-//   and 105 times: the dragging side curves the robot off its course faster than the
-//   orientation adjusts bring it back.
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("slow-left-side", "servo-jitter", "wheel-scrape-hard"),
+// servo-jitter: met on seeds 1 and 3; seed 2 ends at 3.3 cm RMS, 5.3 cm largest error and 4.5 %
+//   extent error, its joint BA at 0.08 px (the views, each linked through one marker, with a
+//   pan error each, do not pin the map down; the BA's pan estimate does not help).
+INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario, ::testing::Values("servo-jitter"),
                          TestName);
 
 }  // namespace

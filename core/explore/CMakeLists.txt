@@ -1,4 +1,4 @@
 target_sources(otslam_core PRIVATE motion_table.cc explore_options.cc states.cc explorer.cc)
-otslam_test(core_explore_test SOURCES motion_table_test.cc explore_options_test.cc states_test.cc
-            loop_area_test.cc
+otslam_test(core_explore_test SOURCES advance_drift_test.cc motion_table_test.cc
+            explore_options_test.cc states_test.cc loop_area_test.cc
             LINK otslam_core)

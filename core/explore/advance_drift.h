@@ -25,11 +25,13 @@ class AdvanceDrift {
   static constexpr double kMaxTurnRad = 30.0 * M_PI / 180.0;
 
   // heading_change_rad: the second photo's heading minus the first's (counter-clockwise
-  // positive); signed_distance_m: the advance table's distance, negative backward.
-  void Add(double heading_change_rad, double signed_distance_m) {
-    if (std::abs(signed_distance_m) < kMinDistanceM) return;
+  // positive); signed_distance_m: the advance table's distance, negative backward. Returns
+  // whether the sample was long enough to keep.
+  bool Add(double heading_change_rad, double signed_distance_m) {
+    if (std::abs(signed_distance_m) < kMinDistanceM) return false;
     rates_.push_back(heading_change_rad / signed_distance_m);
     if (rates_.size() > kKeptSamples) rates_.pop_front();
+    return true;
   }
 
   // Radians of heading gained per metre driven (positive: curves left); none until enough

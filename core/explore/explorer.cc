@@ -352,8 +352,8 @@ void Explorer::CheckOrientation(Facts& facts) {
   const double drifted =
       facing_before_straight_ ? error - *facing_before_straight_ - turned_since_facing_rad_ : 0.0;
   if (facing_before_straight_ && only_straight_since_facing_ &&
-      std::abs(drifted) < AdvanceDrift::kMaxTurnRad) {
-    advance_drift_.Add(drifted, straight_since_facing_m_);
+      std::abs(drifted) < AdvanceDrift::kMaxTurnRad &&
+      advance_drift_.Add(drifted, straight_since_facing_m_)) {
     LOG_INFO("explore: C_e: " << straight_since_facing_m_ << " m straight turned the robot "
                               << drifted * kDeg << " deg; drift "
                               << advance_drift_.RatePerM().value_or(0.0) * kDeg << " deg/m ("
