@@ -9,6 +9,7 @@
 #include "core/markers/edge_lines.h"
 #include "core/markers/local_threshold.h"
 #include "core/markers/order_type.h"
+#include "core/markers/region_borders.h"
 #include "core/markers/square_interior.h"
 
 namespace otslam::markers {
@@ -50,18 +51,18 @@ double Angle(const Eigen::Vector2d& v, const Eigen::Vector2d& p, const Eigen::Ve
   return std::acos(std::clamp(u.dot(w), -1.0, 1.0));
 }
 
-std::vector<Candidate> FindCandidates(const std::vector<std::vector<cv::Point>>& contours,
-                                      const std::vector<cv::Vec4i>& hierarchy, const cv::Mat& image,
+std::vector<Candidate> FindCandidates(const RegionBorders& borders, const cv::Mat& image,
                                       const DetectorOptions& options) {
   const int dec = options.decimate;
   const double min_side = options.min_side_px / dec;
   std::vector<Candidate> out;
   std::vector<cv::Point> quad;
-  for (size_t i = 0; i < contours.size(); ++i) {
-    if (hierarchy[i][3] >= 0 || hierarchy[i][2] < 0) continue;  // outer boundaries with a hole
-    const double perimeter = cv::arcLength(contours[i], true);
+  for (const RegionBorder& border : borders.outer()) {
+    if (!std::isfinite(border.smallest_hole_area)) continue;  // outer boundaries with a hole
+    const cv::Mat contour = borders.PointsOf(border);
+    const double perimeter = cv::arcLength(contour, true);
     if (perimeter < 4.0 * min_side) continue;
-    cv::approxPolyDP(contours[i], quad, 0.06 * perimeter, true);
+    cv::approxPolyDP(contour, quad, 0.06 * perimeter, true);
     if (quad.size() != 4 || !cv::isContourConvex(quad)) continue;
     const double area = std::abs(cv::contourArea(quad));
     if (area < min_side * min_side) continue;
@@ -74,12 +75,7 @@ std::vector<Candidate> FindCandidates(const std::vector<std::vector<cv::Point>>&
     if (!inside) continue;
     c.dark_on_left = LeftOf(c.corners[0], c.corners[1], c.corners[2]);
     // A light hole no larger than a quarter of the square: where the triangle may be.
-    bool has_hole = false;
-    for (int j = hierarchy[i][2]; j >= 0 && !has_hole; j = hierarchy[j][0]) {
-      const double hole = std::abs(cv::contourArea(contours[j]));
-      has_hole = hole > 0.0 && hole <= 0.25 * area;
-    }
-    if (!has_hole) continue;
+    if (!(border.smallest_hole_area <= 0.25 * area)) continue;
     out.push_back(c);
   }
   return out;
@@ -328,8 +324,7 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
 
   // Buffers kept from one photo to the next (per thread): photos keep their size.
   thread_local cv::Mat grey_buffer, search_buffer, dark;
-  thread_local std::vector<std::vector<cv::Point>> contours;
-  thread_local std::vector<cv::Vec4i> hierarchy;
+  thread_local RegionBorders borders;
 
   auto start = Clock::now();
   cv::Mat grey = image;
@@ -354,11 +349,11 @@ std::vector<MarkerDetection> DetectMarkers(const cv::Mat& image, const camera::C
   t.threshold_ms = MsSince(start);
 
   start = Clock::now();
-  cv::findContours(dark, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  borders.Find(dark, RegionBorders::Points::kCorners);
   t.contours_ms = MsSince(start);
 
   start = Clock::now();
-  const std::vector<Candidate> candidates = FindCandidates(contours, hierarchy, grey, options);
+  const std::vector<Candidate> candidates = FindCandidates(borders, grey, options);
   t.quads_ms = MsSince(start);
   t.candidates = static_cast<int>(candidates.size());
 

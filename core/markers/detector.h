@@ -5,7 +5,8 @@
 //   threshold  a local threshold: the mid-grey of each tile's 3x3-tile neighbourhood where that
 //              neighbourhood has contrast, spread into flat tiles from their nearest contrasty
 //              neighbour, so uneven lighting and large black squares both segment correctly
-//   contours   boundaries of the dark regions and of their holes (OpenCV, two-level hierarchy)
+//   contours   outer borders of the dark regions and their holes' areas (region_borders.h:
+//              the borders cv::findContours follows, without its memory per border)
 //   quads      dark convex quadrilaterals with four corners inside the image and a light hole
 //   refine     at full resolution: each side of the square is a line fitted (principal
 //              component, weighted by contrast) to the sub-pixel mid-grey crossings of grey-level

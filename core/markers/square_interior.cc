@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/markers/marker_model.h"
+#include "core/markers/region_borders.h"
 
 namespace otslam::markers {
 namespace {
@@ -101,7 +102,7 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
   thread_local std::vector<Eigen::Vector2d> node_buffer, outline_buffer;
   thread_local std::vector<double> paper_buffer;
   thread_local cv::Mat map, patch, binary;
-  thread_local std::vector<std::vector<cv::Point>> contours;
+  thread_local RegionBorders borders;
   std::vector<Eigen::Vector2d>& node = node_buffer;
   node.resize(nodes * nodes);
   for (int r = 0; r < nodes; ++r) {
@@ -176,21 +177,20 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
       std::fill(row + n - band, row + n, 0);
     }
   }
-  cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  const std::vector<cv::Point>* largest = nullptr;
-  double largest_area = 0.0;
-  for (const auto& contour : contours) {
-    const double area = cv::contourArea(contour);
-    if (area > largest_area) {
-      largest_area = area;
-      largest = &contour;
-    }
+  borders.Find(binary, RegionBorders::Points::kAll);
+  const RegionBorder* largest = nullptr;
+  for (const RegionBorder& border : borders.outer()) {
+    if (border.area > (largest ? largest->area : 0.0)) largest = &border;
   }
-  if (!largest || largest->size() < 3) return std::nullopt;
+  if (!largest || largest->point_count < 3) return std::nullopt;
+  const cv::Mat largest_points = borders.PointsOf(*largest);
 
   std::vector<Eigen::Vector2d>& outline = outline_buffer;  // sample coordinates
   outline.clear();
-  for (const cv::Point& p : *largest) outline.push_back({p.x, p.y});
+  for (int k = 0; k < largest->point_count; ++k) {
+    const cv::Point& p = largest_points.at<cv::Point>(k);
+    outline.push_back({p.x, p.y});
+  }
   const Eigen::Vector2d centre(n / 2.0 - 0.5, n / 2.0 - 0.5);
   std::array<Eigen::Vector2d, 3> v;
   v[0] = *std::min_element(outline.begin(), outline.end(), [&](auto& p, auto& q) {
@@ -220,7 +220,7 @@ std::optional<InteriorTriangle> FindInteriorTriangle(const cv::Mat& grey,
     out.outline_deviation = std::max(out.outline_deviation, nearest * unit);
   }
   // The outline runs half a sample inside the boundary: grow it by half a sample all round.
-  out.outline_area = (largest_area + 0.5 * cv::arcLength(*largest, true)) * unit * unit;
+  out.outline_area = (largest->area + 0.5 * cv::arcLength(largest_points, true)) * unit * unit;
   return out;
 }
 
