@@ -1,10 +1,12 @@
 // Borders of the dark regions for the detector's candidate search and of the light region in a
-// square's resampled interior. cv::findContours spent most of its time per contour on memory
-// (a sequence, a tree node and a vector for each of the thousands of speckle borders of a
-// textured floor), not on following them; this follows the same borders (Suzuki and Abe's
-// algorithm, exactly as OpenCV 4 does it: the same start pixels, turns and points, so the
-// detector's output does not change) into buffers kept from one image to the next, keeps the
-// points of the outer borders only and of the holes only their areas.
+// square's resampled interior. cv::findContours took a quarter of the detector's instructions on
+// its benchmark (65 of 269 million on 30 frames): it compares every pixel with the last and
+// builds a sequence, a tree node and a vector for each of the thousands of speckle borders of a
+// textured floor. This follows the same borders (Suzuki and Abe's algorithm exactly as OpenCV 4
+// runs it: the same start pixels, turns and points, in the same order, so the detector's output
+// does not change) but finds the changes between inside and outside a word of 64 pixels at a
+// time, into buffers kept from one image to the next, keeping the points of the outer borders
+// only and of the holes only their areas (30 million).
 #pragma once
 
 #include <cstdint>
