@@ -38,6 +38,9 @@ bool ExploreOptions::IsValid(std::string* error) const {
                "evasion needs a positive distance, arc time and at least one arc", error) &&
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
+         Check(std::abs(side_look_pan_rad) <= M_PI / 2.0,
+               "side_look.pan_deg must be within [-90, 90]", error) &&
+         Check(side_look_every_m >= 0.0, "side_look.every_m must not be negative", error) &&
          Check(settle_s >= 0.0, "settle_s must not be negative", error) &&
          Check(blur_max_edge_px > 0.0, "blur_max_edge_px must be positive", error) &&
          Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
@@ -63,8 +66,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
 ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   ExploreOptions o;
   config.ExpectOnlyKeys({"camera_mount", "reference", "orientation_adjust", "lateral_adjust",
-                         "evasion", "verify", "photo", "ultrasonic", "advance", "turn", "localise",
-                         "end"});
+                         "evasion", "verify", "side_look", "photo", "ultrasonic", "advance", "turn",
+                         "localise", "end"});
   if (auto f = config.Optional("camera_mount")) {
     f->ExpectOnlyKeys({"forward_m", "left_m", "height_m", "pan_axis_forward_m", "tilt_deg"});
     localise::CameraMount& m = o.camera_mount;
@@ -107,6 +110,11 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     f->ExpectOnlyKeys({"max_per_stop", "new_in_verifying"});
     if (auto n = f->Optional("max_per_stop")) o.verify_max_per_stop = n->Integer(0, 10);
     o.verify_new_in_verifying = f->BoolOr("new_in_verifying", o.verify_new_in_verifying);
+  }
+  if (auto f = config.Optional("side_look")) {
+    f->ExpectOnlyKeys({"pan_deg", "every_m"});
+    if (auto pan = f->Optional("pan_deg")) o.side_look_pan_rad = pan->Number(-90, 90) * kDeg;
+    o.side_look_every_m = f->NonNegativeNumberOr("every_m", o.side_look_every_m);
   }
   if (auto f = config.Optional("photo")) {
     f->ExpectOnlyKeys({"settle_s", "retakes", "black_level", "blur_max_edge_px", "retake_empty"});

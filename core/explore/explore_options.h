@@ -49,6 +49,16 @@ struct ExploreOptions {
   // stop's budget), so a marker at the edge of a verifying photo is not left seen once.
   bool verify_new_in_verifying = true;
 
+  // Ours: at a stop that leads to an advance or an evasion, photograph the side too, the camera
+  // panned by this angle (negative: to the right), then verify what it shows like any photo.
+  // The robot keeps the wall it follows on its right (it turns left at every wall) about 0.3 m
+  // away, and the camera, looking ahead at the wall it drives to, sees the markers on that side
+  // wall only from afar and at a slant, if at all: in the thesis arena those in the middle of
+  // the long walls were left unmapped or seen once. Zero: no side look (the thesis's way).
+  double side_look_pan_rad = 0.0;
+  // ... once the robot has driven this far since the last side look (or evaded since).
+  double side_look_every_m = 0.2;
+
   // Ours, not the thesis's: after a motion the robot coasts for about a quarter of a second
   // (simulated K0073), so it waits this long before it photographs or measures. A photo taken
   // while it still turns breaks the assumption that all the photos of one stop share a pose.

@@ -591,7 +591,25 @@ void Explorer::MeasureEvasion(double heading_error_rad) {
 
 bool Explorer::UpdateMap() {
   const PhotoRecord photo = photo_;
-  return Verify(photo, Emit(photo_));
+  return Verify(photo, Emit(photo_)) && SideLook(photo);
+}
+
+bool Explorer::SideLook(const PhotoRecord& photo) {
+  if (options_.side_look_pan_rad == 0.0 || !photo.localised() || photo.pan_rad != 0.0) return true;
+  // A new side after an evasion; along one side, once per side_look_every_m, so that the
+  // short steps near the wall ahead do not photograph the same stretch again and again.
+  if (side_look_base_ && side_look_evasions_ == evasions_ &&
+      std::hypot(photo.base.x - side_look_base_->x, photo.base.y - side_look_base_->y) <
+          options_.side_look_every_m) {
+    return true;
+  }
+  side_look_base_ = photo.base;
+  side_look_evasions_ = evasions_;
+  if (!PanTo(options_.side_look_pan_rad, "C_h (camera pan to the side)")) return false;
+  PhotoRecord look;
+  if (!Capture(State::kH, robot_.pan().Angle(), look)) return false;
+  Localise(look);
+  return Verify(look, Emit(look)) && PanTo(photo.pan_rad, "C_h (camera pan back)");
 }
 
 bool Explorer::CheckAhead(Facts& facts) {

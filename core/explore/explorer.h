@@ -116,6 +116,7 @@ class Explorer {
   bool Fail(const std::string& what, const hal::Status& status);
   std::vector<size_t> Emit(const PhotoRecord& photo);
   bool Verify(const PhotoRecord& photo, const std::vector<size_t>& detections);
+  bool SideLook(const PhotoRecord& photo);
   bool PanTo(double angle_rad, const char* why);
   std::optional<std::string> EndReason() const;
   Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
@@ -163,6 +164,8 @@ class Explorer {
   double pending_error_ = 0.0;                 // the facing error the adjust answers
   std::optional<double> error_before_adjust_;  // set right after an adjust, until the next motion
   std::optional<double> measured_turn_rad_;    // what one adjust turn did, last measured
+  std::optional<geometry::Pose2> side_look_base_;  // where the last side look was taken
+  int side_look_evasions_ = 0;                     // evasions done before it
 };
 
 }  // namespace otslam::explore
