@@ -34,12 +34,12 @@ evasion:
 verify: {max_per_stop: 2}
 
 # Ours: a photo of the side the robot keeps on its right (it turns left at every wall, about
-# 0.3 m from the wall it follows), the camera panned 75 degrees right, at a stop that leads to an
+# 0.3 m from the wall it follows), the camera panned 60 degrees right, at a stop that leads to an
 # advance or an evasion once the robot has driven every_m since the last one (or evaded since);
 # its new markers are verified as above. Looking ahead only, the markers in the middle of the
 # long walls were seen from afar at a slant or not at all (thesis-test2: 9 markers on 6 of 20
 # seeds).
-side_look: {pan_deg: -75, every_m: 0.2}
+side_look: {pan_deg: -60, every_m: 0.2}
 
 # Ours: seconds to wait after every motion before a photo or an echo (the robot coasts for
 # about a quarter of a second once its motors stop; all photos of one stop must share a pose);
