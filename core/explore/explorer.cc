@@ -202,6 +202,7 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
   std::vector<markers::MarkerDetection> detections;
   std::vector<bool> blurred;
+  bool first_empty = false;
   for (int retake = 0;; ++retake) {
     const bool late = !shot.ok() && shot.status().code() == hal::StatusCode::kTimeout;
     const bool black = shot.ok() && IsBlack(shot->image, options_.black_level);
@@ -212,7 +213,12 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
     // A smear can hide every marker: a photo that shows none is taken once more.
     const bool empty =
         shot.ok() && !black && detections.empty() && options_.retake_empty_photos && retake == 0;
-    if (!(late || black || any_blurred || empty) || retake == options_.photo_retakes) break;
+    // The retake of an empty photo is not one of photo_retakes: a side look often shows a bare
+    // wall, and two dropped frames after it must not end the run.
+    first_empty = first_empty || empty;
+    if (!(late || black || any_blurred || empty) ||
+        retake == options_.photo_retakes + (first_empty ? 1 : 0))
+      break;
     LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_ << " "
                             << (late    ? "did not come"
                                 : black ? "saw no light"
