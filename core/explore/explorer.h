@@ -117,6 +117,7 @@ class Explorer {
   bool Fail(const std::string& what, const hal::Status& status);
   std::vector<size_t> Emit(const PhotoRecord& photo);
   bool Verify(const PhotoRecord& photo, const std::vector<size_t>& detections);
+  bool SideLook(const PhotoRecord& photo);
   bool PanTo(double angle_rad, const char* why);
   std::optional<std::string> EndReason() const;
   Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
@@ -180,6 +181,8 @@ class Explorer {
   double straight_since_facing_m_ = 0.0;
   double turned_since_facing_rad_ = 0.0;
   bool only_straight_since_facing_ = true;
+  std::optional<geometry::Pose2> side_look_base_;  // where the last side look was taken
+  int side_look_evasions_ = 0;                     // evasions done before it
 };
 
 }  // namespace otslam::explore
