@@ -99,7 +99,8 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
 // servo-jitter: met on seeds 1 and 3; seed 2 ends at 3.3 cm RMS, 5.3 cm largest error and 4.5 %
 //   extent error, its joint BA at 0.08 px (the views, each linked through one marker, with a
 //   pan error each, do not pin the map down; the BA's pan estimate does not help).
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario, ::testing::Values("servo-jitter"),
+INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
+                         ::testing::Values("servo-jitter"),  // map off its bounds on seed 2
                          TestName);
 
 }  // namespace

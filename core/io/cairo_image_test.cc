@@ -1,8 +1,7 @@
 #include "core/io/cairo_image.h"
 
-#include <gtest/gtest.h>
-
 #include <cairo-svg.h>
+#include <gtest/gtest.h>
 
 namespace otslam::io {
 namespace {
