@@ -84,8 +84,8 @@ TEST(NavigateScenarios, AMovedBoxIsReportedAndDrivenAround) {
   const nlohmann::json& r = run.report()["runs"][0];
   ExpectTheRunReachesTheGoal(run, r);
   EXPECT_EQ(run.exit_code(), 0) << run.output();
-  // The moved box's marker; the map also lacks the west box's marker 3, which is really there
-  // and may be reported as new.
+  // The moved box's marker. A map made without the west box's marker 3 (the saved one has it)
+  // may also report it as new.
   bool moved = false;
   for (const nlohmann::json& change : r["changes"]) {
     const std::string text = change.get<std::string>();
