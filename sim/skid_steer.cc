@@ -161,26 +161,34 @@ void SkidSteer::Step(double motor_factor) {
   double w = chassis_->GetAngularVelocity();
   double current = 0.0;
 
+  // The wheels' contact points in the world frame: the chassis turns by the step's end only.
+  std::array<double, kNumWheels> rx, ry;
+  for (int i = 0; i < kNumWheels; ++i) {
+    rx[i] = c * model_.wheels[i].x() - s * model_.wheels[i].y();
+    ry[i] = s * model_.wheels[i].x() + c * model_.wheels[i].y();
+  }
   for (int k = 0; k < substeps_; ++k) {
     double fx = 0.0, fy = 0.0, torque = 0.0;
     std::array<double, 2> reaction{0.0, 0.0};
     for (int i = 0; i < kNumWheels; ++i) {
       const int side = (i == kFrontLeft || i == kRearLeft) ? 0 : 1;
-      const double rx = c * model_.wheels[i].x() - s * model_.wheels[i].y();
-      const double ry = s * model_.wheels[i].x() + c * model_.wheels[i].y();
-      const double cvx = vx - w * ry, cvy = vy + w * rx;  // contact point velocity
+      const double cvx = vx - w * ry[i], cvy = vy + w * rx[i];  // contact point velocity
       const double slip_long = c * cvx + s * cvy - side_speed_mps_[side];
       const double slip_lat = -s * cvx + c * cvy;
       const double scale = normal / std::sqrt(slip_long * slip_long + slip_lat * slip_lat + eps2);
       const double f_long = -friction.longitudinal * slip_long * scale;
       const double f_lat = -friction.lateral * slip_lat * scale;
-      // The scrape rubs on the point's motion over the ground, not on its slip.
-      const double rub = 0.5 * scrape_n_[side] / std::sqrt(cvx * cvx + cvy * cvy + eps2);
-      const double wfx = c * f_long - s * f_lat - rub * cvx;
-      const double wfy = s * f_long + c * f_lat - rub * cvy;
+      double wfx = c * f_long - s * f_lat;
+      double wfy = s * f_long + c * f_lat;
+      if (scrape_n_[side] != 0.0) {
+        // The scrape rubs on the point's motion over the ground, not on its slip.
+        const double rub = 0.5 * scrape_n_[side] / std::sqrt(cvx * cvx + cvy * cvy + eps2);
+        wfx -= rub * cvx;
+        wfy -= rub * cvy;
+      }
       fx += wfx;
       fy += wfy;
-      torque += rx * wfy - ry * wfx;
+      torque += rx[i] * wfy - ry[i] * wfx;
       reaction[side] -= f_long;
     }
     for (int side = 0; side < 2; ++side) {
