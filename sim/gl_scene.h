@@ -26,13 +26,22 @@ class GlScene {
   GlScene(const GlScene&) = delete;
   GlScene& operator=(const GlScene&) = delete;
 
+  // How the textures are read. kTrilinear: from the two mipmap levels nearest the pixel's
+  // footprint, blended. kNearestMipmap: from the nearest level alone, bilinearly, which llvmpipe
+  // draws a tenth faster; seams show where the level changes, at most a few grey levels on
+  // surfaces seen far and at grazing angles (0.03 grey levels on average over render_bench's
+  // views, 13 at most). For views whose markers are drawn again at 2x2, where the marker
+  // textures' filtering (the detector's business) does not show.
+  enum class Filtering { kTrilinear, kNearestMipmap };
+
   // The view through `pinhole` (its distortion is ignored), grey (CV_8UC1) or BGR (CV_8UC3) as
   // the options say, top row first. With `regions` (rectangles of the pinhole image), only they
   // are drawn and read back, the other pixels keep whatever the last view left there: drawing
   // costs in proportion to the pixels drawn. The returned matrix is the scene's own buffer for
   // this size: valid until the next Render of that size.
   const cv::Mat& Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
-                        std::span<const RenderBody> bodies, std::span<const cv::Rect> regions = {});
+                        std::span<const RenderBody> bodies, std::span<const cv::Rect> regions = {},
+                        Filtering filtering = Filtering::kTrilinear);
 
  private:
   // A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
@@ -62,6 +71,9 @@ class GlScene {
     cv::Mat pixels;
   };
 
+  // Makes this scene's context the thread's current one: each renderer has its own, and the
+  // last one made or used is current.
+  void MakeCurrent();
   Target& TargetFor(int width, int height);
   cv::Mat Bake(const Patch& patch) const;  // CV_8UC1 (grey) or CV_8UC3 (colour), light included
   unsigned AddPatch(const Patch& patch);   // a texture name, baked when first in view
@@ -86,6 +98,7 @@ class GlScene {
   std::vector<unsigned char> window_;  // OSMesa's buffer: a few pixels, never drawn to
   std::vector<Target> targets_;
   float max_anisotropy_ = 1.0f;
+  unsigned nearest_mipmap_sampler_ = 0;
   std::vector<unsigned> textures_;
   std::vector<UnbakedPatch> unbaked_;
   std::map<std::tuple<int, int, int>, unsigned> marker_textures_;  // (id, square, quiet) texels

@@ -138,8 +138,11 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
       cv::resize(image, image, cv::Size(camera.width, camera.height), 0, 0, cv::INTER_AREA);
     }
   } else {
-    image = setup.one_warp->Apply(
-        impl_->scene.Render(T_world_camera, setup.one_warp->pinhole, bodies), border);
+    // Every marker facing the camera is drawn again below: this view shows floor, walls and boxes.
+    image =
+        setup.one_warp->Apply(impl_->scene.Render(T_world_camera, setup.one_warp->pinhole, bodies,
+                                                  {}, GlScene::Filtering::kNearestMipmap),
+                              border);
     std::vector<cv::Rect> fine_regions, pinhole_regions;
     for (const cv::Rect& r : *regions) {
       fine_regions.emplace_back(r.x * ss, r.y * ss, r.width * ss, r.height * ss);

@@ -273,6 +273,23 @@ TEST(Renderer, SameSeedSamePixelsOtherSeedOtherNoise) {
   EXPECT_EQ(Fnv1a(twin.RenderCamera(T, camera, d)), Fnv1a(first));
 }
 
+// Each renderer draws in its own OpenGL context, whichever renderer was made or used last in the
+// thread (the earlier one used to draw the later one's world).
+TEST(Renderer, RenderersOfTwoWorldsTakeTurnsInOneThread) {
+  const World arena = LoadWorld(kArena);
+  const World room = LoadWorld(std::filesystem::path(OTSLAM_SOURCE_DIR) / "worlds/l-room.yaml");
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const Eigen::Isometry3d T = CameraPoseInWorld({0.5, 0.5, 0.3}, 0.0, Mount());
+  Renderer first(arena, TestOptions());
+  std::mt19937_64 a(7), b(7), c(7), d(7);
+  const cv::Mat arena_photo = first.RenderCamera(T, camera, a);
+  Renderer second(room, TestOptions());
+  const cv::Mat room_photo = second.RenderCamera(T, camera, b);
+  EXPECT_NE(Fnv1a(room_photo), Fnv1a(arena_photo));
+  EXPECT_EQ(Fnv1a(first.RenderCamera(T, camera, c)), Fnv1a(arena_photo));
+  EXPECT_EQ(Fnv1a(second.RenderCamera(T, camera, d)), Fnv1a(room_photo));
+}
+
 TEST(Renderer, MultisampledEdgesLandWhereTheCameraModelProjectsThem) {
   RendererOptions options = TestOptions();
   options.noise_sigma = 0.0;
