@@ -387,18 +387,18 @@ void GlScene::BuildStaticScene() {
 
   // Before the display list: it would record the uploads and repeat them at every call.
   for (const auto& marker : world_.markers) MarkerTexture(marker);
-  // Front to back as seen from inside the arena: markers, boxes, walls, floor. llvmpipe shades
-  // nothing of a block of pixels that fails the depth test, so a surface hidden by one drawn
-  // before it costs little (the wall under each marker, what the boxes hide): a photo 12 % less
-  // CPU. Render draws this list with GL_LESS, under which the first drawn wins a tie of depths as
-  // the last did under GL_LEQUAL in the reverse order: the same pixels.
+  // Front to back as seen from inside the arena: markers, boxes, walls, floor, so that what is
+  // hidden (the wall under each marker, what the boxes hide) fails the depth test before it is
+  // shaded: a photo 12 % less CPU, mostly at 2x2 (4 % at one sample alone; how llvmpipe gains is
+  // not clear: clearing the depth over pixels nobody reads gained nothing, README). Render draws
+  // this list with GL_LESS, under which the first drawn wins a tie of depths as the last did
+  // under GL_LEQUAL in the reverse order: the same pixels.
   static_list_ = glGenLists(1);
   glNewList(static_list_, GL_COMPILE);
   DrawMarkers(world_.markers, Eigen::Isometry3d::Identity());
   glEnable(GL_TEXTURE_2D);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   for (auto it = patches.rbegin(); it != patches.rend(); ++it) draw_patch(it->first, it->second);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glBindTexture(GL_TEXTURE_2D, floor_texture);
   glBegin(GL_TRIANGLES);
   for (const auto& tri : Triangulate(inner)) {
