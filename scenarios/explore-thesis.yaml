@@ -10,6 +10,9 @@ camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
 reference: {wall_marker_id: 1, tie_deg: 2}
 
 # Orientation adjust (section 3.7.4): bang-bang, no action within 6 degrees, else a 0.1 s turn.
+# Ours: what an adjust turn and the advances really turn is measured from the reference's
+# facing; measure_max_range_m (left out here: any range) limits that to near references
+# (scenarios/l-room-loop.yaml: 2 m).
 orientation_adjust: {deadband_deg: 6, turn_s: 0.1}
 
 # Lateral adjust (section 3.7.5): keep 10 cm from markers beside the path (turn away, advance,

@@ -83,9 +83,11 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.reference.tie_rad = DegreesOr(*f, "tie_deg", o.reference.tie_rad);
   }
   if (auto f = config.Optional("orientation_adjust")) {
-    f->ExpectOnlyKeys({"deadband_deg", "turn_s"});
+    f->ExpectOnlyKeys({"deadband_deg", "turn_s", "measure_max_range_m"});
     o.orientation_deadband_rad = DegreesOr(*f, "deadband_deg", o.orientation_deadband_rad);
     o.orientation_turn_s = f->PositiveNumberOr("turn_s", o.orientation_turn_s);
+    o.turn_measure_max_range_m =
+        f->PositiveNumberOr("measure_max_range_m", o.turn_measure_max_range_m);
   }
   if (auto f = config.Optional("lateral_adjust")) {
     f->ExpectOnlyKeys({"clearance_m", "robot_half_width_m", "turn_s", "advance_s"});

@@ -21,6 +21,13 @@ struct ExploreOptions {
   // marker's facing error exceeds the dead band.
   double orientation_deadband_rad = 6.0 * M_PI / 180.0;
   double orientation_turn_s = 0.1;
+  // Ours: what a turn really did (an adjust's, and the drift of straight advances) is measured
+  // from the change of the reference's facing between two photos, but only when the reference
+  // is within this floor range in both: a facing is read to a degree or so at 2 m and 3-4
+  // degrees at 3.5 m, and over a 0.23 m advance such noise reads as a drift of 20-40 degrees a
+  // metre (the L-shaped room: a counter-turn of 1.8 degrees against a drift learned from far
+  // readings, where the robot turned 8, sent it into the south wall). Infinity: any range.
+  double turn_measure_max_range_m = std::numeric_limits<double>::infinity();
 
   // Lateral adjust (section 3.7.5): keep this clearance from markers beside the path ahead by
   // turning away, advancing and turning back.

@@ -32,12 +32,14 @@ TEST(ExploreOptions, DefaultsAreTheThesisValues) {
   EXPECT_EQ(o.ultrasonic_threshold_m, 0.30);
   EXPECT_FALSE(o.against_map);  // ours, off unless a config turns it on
   EXPECT_TRUE(std::isinf(o.origin_max_range_m));
-  EXPECT_EQ(o.side_look_pan_rad, 0.0);  // ours, off unless a config turns it on
+  EXPECT_TRUE(std::isinf(o.turn_measure_max_range_m));  // ours: turns measured from any range
+  EXPECT_EQ(o.side_look_pan_rad, 0.0);                  // ours, off unless a config turns it on
 }
 
 TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   const ExploreOptions o =
-      LoadExploreOptions(io::YamlField::LoadString("orientation_adjust: {deadband_deg: 4}\n"
+      LoadExploreOptions(io::YamlField::LoadString("orientation_adjust: {deadband_deg: 4, "
+                                                   "measure_max_range_m: 2}\n"
                                                    "evasion: {distance_m: 0.4, look_pan_deg: 0}\n"
                                                    "side_look: {pan_deg: -60}\n"
                                                    "advance: {table_m: [[0.2, 0.1], [0.4, 0.2]]}\n"
@@ -48,6 +50,7 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
                                                    "explore.yaml"));
   EXPECT_NEAR(o.orientation_deadband_rad, 4.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.orientation_turn_s, 0.1);
+  EXPECT_EQ(o.turn_measure_max_range_m, 2.0);
   EXPECT_EQ(o.evasion_distance_m, 0.4);
   EXPECT_EQ(o.evasion_look_pan_rad, 0.0);
   EXPECT_NEAR(o.side_look_pan_rad, -60.0 * M_PI / 180.0, 1e-15);
@@ -69,6 +72,8 @@ TEST(ExploreOptions, BadFilesNameTheField) {
   EXPECT_THAT(ErrorOf("advance: {table_m: [[0.1, 0.2], [0.2, 0.1]]}\n"),
               HasSubstr("advance.table_m"));
   EXPECT_THAT(ErrorOf("evasion: {look_pan_deg: 120}\n"), HasSubstr("look_pan_deg"));
+  EXPECT_THAT(ErrorOf("orientation_adjust: {measure_max_range_m: 0}\n"),
+              HasSubstr("orientation_adjust.measure_max_range_m"));
   EXPECT_THAT(ErrorOf("side_look: {pan_deg: -100}\n"), HasSubstr("side_look.pan_deg"));
   EXPECT_THAT(ErrorOf("side_look: {every_m: -0.1}\n"), HasSubstr("side_look.every_m"));
   EXPECT_THAT(ErrorOf("end: {loop_evasions: 0}\n"), HasSubstr("end.loop_evasions"));

@@ -344,20 +344,25 @@ Eigen::Vector3d Explorer::InBase(const markers::MarkerDetection& detection) cons
 
 void Explorer::CheckOrientation(Facts& facts) {
   if (!photo_.reference || photo_.pan_rad != 0.0) return;
-  const double error = localise::FacingError(photo_.detections[*photo_.reference].T_camera_marker);
-  if (error_before_adjust_) {
+  const Eigen::Isometry3d& T_camera_reference =
+      photo_.detections[*photo_.reference].T_camera_marker;
+  const double error = localise::FacingError(T_camera_reference);
+  // Turns are measured only through a reference near enough for its facing to be read well.
+  const bool measures =
+      localise::FloorDistance(T_camera_reference) <= options_.turn_measure_max_range_m;
+  if (error_before_adjust_ && measures) {
     // What the last turn really did, from the photos either side of it: the robot's turns
     // differ from Table 3.3 with the battery and the floor.
     const double turned = std::abs(*error_before_adjust_ - error);
     const double table = options_.turn_table.AmountFor(options_.orientation_turn_s);
     if (turned < 3.0 * table) measured_turn_rad_[orientation_turn_sign_ > 0] = turned;
-    error_before_adjust_.reset();
   }
+  error_before_adjust_.reset();
   // What the straight motions since the last facing measurement turned the robot (its facing
   // error grows as the robot turns left); a reference on another wall says nothing.
   const double drifted =
       facing_before_straight_ ? error - *facing_before_straight_ - turned_since_facing_rad_ : 0.0;
-  if (facing_before_straight_ && only_straight_since_facing_ &&
+  if (measures && facing_before_straight_ && only_straight_since_facing_ &&
       std::abs(drifted) < AdvanceDrift::kMaxTurnRad &&
       advance_drift_.Add(drifted, straight_since_facing_m_)) {
     LOG_INFO("explore: C_e: " << straight_since_facing_m_ << " m straight turned the robot "
@@ -365,7 +370,7 @@ void Explorer::CheckOrientation(Facts& facts) {
                               << advance_drift_.RatePerM().value_or(0.0) * kDeg << " deg/m ("
                               << advance_drift_.samples() << " samples)");
   }
-  facing_before_straight_ = error;
+  facing_before_straight_ = measures ? std::optional<double>(error) : std::nullopt;
   straight_since_facing_m_ = 0.0;
   turned_since_facing_rad_ = 0.0;
   only_straight_since_facing_ = true;
@@ -376,7 +381,7 @@ void Explorer::CheckOrientation(Facts& facts) {
   if (std::abs(error) <= std::max(options_.orientation_deadband_rad, 0.5 * step)) return;
   facts.orientation_adjust = true;
   orientation_turn_sign_ = sign;
-  pending_error_ = error;
+  pending_error_ = measures ? std::optional<double>(error) : std::nullopt;
   LOG_INFO("explore: C_e: reference turned by " << error * kDeg << " deg: adjust");
 }
 

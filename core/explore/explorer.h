@@ -162,13 +162,16 @@ class Explorer {
   double predicted_position_sd_m_ = 0.0;           // its one sigma
   double predicted_yaw_sd_rad_ = 0.0;
   std::optional<Eigen::Isometry3d> T_map_origin_;
-  int lateral_turn_sign_ = 0;                  // +1: step to the left, -1: to the right
-  bool lateral_blocked_ = false;               // the ultrasonic left no room for the last step
-  double evasion_arc_scale_ = 1.0;             // arc time over the config's, from measured turns
-  bool evasion_unmeasured_ = false;            // the last evasion's turn is still to be measured
-  int orientation_turn_sign_ = 0;              // +1: turn left, -1: turn right
-  double pending_error_ = 0.0;                 // the facing error the adjust answers
-  std::optional<double> error_before_adjust_;  // set right after an adjust, until the next motion
+  int lateral_turn_sign_ = 0;        // +1: step to the left, -1: to the right
+  bool lateral_blocked_ = false;     // the ultrasonic left no room for the last step
+  double evasion_arc_scale_ = 1.0;   // arc time over the config's, from measured turns
+  bool evasion_unmeasured_ = false;  // the last evasion's turn is still to be measured
+  int orientation_turn_sign_ = 0;    // +1: turn left, -1: turn right
+  // The facing error the adjust answers, when its reference measures turns
+  // (ExploreOptions::turn_measure_max_range_m), and the same right after the adjust, until the
+  // next motion.
+  std::optional<double> pending_error_;
+  std::optional<double> error_before_adjust_;
   // What one adjust turn did, last measured, right and left: a dragging side turns less
   // toward itself.
   std::optional<double> measured_turn_rad_[2];
