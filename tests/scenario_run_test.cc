@@ -115,12 +115,10 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // the corner: a sighting of one fits the other a quarter turn away. Localisation must not take
 // it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
 // 3.1 m trajectory error, 27 of 29 markers misplaced).
-// Disabled: seed 1 (the scenario's) touches box b1 once (0.04 m/s, the loop's west leg) and its
-// joint map is 2.3 / 8.3 cm. The scenario now localises against the whole map and takes its
-// origin from within 2 m (scenarios/l-room-loop.yaml); over seeds 1-10 (README, "Scenario
-// runs") the estimate follows the truth far better than before and the joint BA no longer
-// turns maps its views leave loose (core/optimise: the odometry prior), but 7 of 10 seeds still
-// miss the 2 / 5 cm bars or touch something. README, "Scenario runs".
+// Disabled until the scenario meets every expectation on seeds 1-10: with the side look, turns
+// measured only through references within 2 m and the loop closed only on a view of the origin
+// from within 2 m (scenarios/l-room-loop.yaml), no seed touches anything and seed 1 passes
+// here, but 5 of 10 seeds still miss the 2 / 5 cm bars. README, "Scenario runs".
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());

@@ -458,6 +458,7 @@ bool Explorer::FindOrigin(PhotoRecord& photo) const {
     if (miss && *miss < best) {
       best = *miss;
       photo.T_map_camera = candidate;
+      photo.origin_range_m = localise::FloorDistance(d.T_camera_marker);
       found = true;
     }
   }
@@ -503,9 +504,12 @@ bool Explorer::FixOnMap(PhotoRecord& photo) const {
   if (!fix) return false;
   photo.T_map_camera = localise::CameraPose(fix->belief.pose, options_.camera_mount, photo.pan_rad);
   // The origin among the markers closes the loop as eq. 3.4 would (Localise).
-  const bool origin = std::any_of(fix->matches.begin(), fix->matches.end(),
-                                  [](const std::pair<size_t, int>& m) { return m.second == 0; });
-  photo.source = origin ? PoseSource::kOrigin : PoseSource::kMapped;
+  const auto origin = std::find_if(fix->matches.begin(), fix->matches.end(),
+                                   [](const std::pair<size_t, int>& m) { return m.second == 0; });
+  photo.source = origin != fix->matches.end() ? PoseSource::kOrigin : PoseSource::kMapped;
+  if (origin != fix->matches.end()) {
+    photo.origin_range_m = localise::FloorDistance(photo.detections[origin->first].T_camera_marker);
+  }
   photo.anchored = true;
   photo.position_sd_m = fix->belief.position_sd_m;
   photo.yaw_sd_rad = fix->belief.yaw_sd_rad;
@@ -562,6 +566,7 @@ void Explorer::Localise(PhotoRecord& photo) {
     // closes the loop.
     PhotoRecord probe = photo;
     photo.source = FindOrigin(probe) ? PoseSource::kOrigin : PoseSource::kSameStop;
+    photo.origin_range_m = probe.origin_range_m;
     photo.T_map_camera = *PredictedCamera(photo.pan_rad);
     photo.anchored = true;
   } else if (FixOnMap(photo)) {
@@ -601,8 +606,11 @@ void Explorer::Localise(PhotoRecord& photo) {
   if (recent_.size() > static_cast<size_t>(options_.chain_photos)) recent_.pop_front();
   moved_since_localised_ = false;
   loop_area_.Add(photo.base.x, photo.base.y);
-  if (photo.source == PoseSource::kOrigin && evasions_ >= options_.loop_evasions &&
-      loop_area_.Enclosed() >= options_.loop_min_area_m2) {
+  // The loop closes on a view of the origin as near as the one that chose it may be: from
+  // farther, its facing is read so loosely that the loop's end is tied to its start by little
+  // (the L-shaped room: views from 3.6 m, the joint map turned 2.3 degrees about the origin).
+  if (photo.source == PoseSource::kOrigin && photo.origin_range_m <= options_.origin_max_range_m &&
+      evasions_ >= options_.loop_evasions && loop_area_.Enclosed() >= options_.loop_min_area_m2) {
     loop_closed_ = true;
   }
   LOG_INFO("explore: C_g: photo " << photo.number << " at (" << photo.base.x << ", " << photo.base.y

@@ -7,6 +7,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct PhotoRecord {
   // Dead reckoning's or the fix's one sigma of the robot's position and heading at the photo.
   double position_sd_m = 0.0;
   double yaw_sd_rad = 0.0;
+  // When the pose came from the origin marker (source kOrigin): its floor range in the photo.
+  double origin_range_m = std::numeric_limits<double>::infinity();
   bool localised() const { return source != PoseSource::kNone; }
 };
 
