@@ -79,6 +79,8 @@ turn:
 # only from near. scenarios/l-room-loop.yaml turns both on.
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8,
            against_map: false}
+# (Ours, also: association_gate_per_m2, left out here, widens the map's 10 cm association gate
+# by that times a sighting's squared range.)
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
 # the path since the origin was chosen encloses at least loop_min_area_m2); budgets. Ours:

@@ -14,15 +14,16 @@ sim:
   seed: 1
 # The thesis's exploration (scenarios/explore-thesis.yaml: the keys left out keep the thesis's
 # values) with ours for the larger room: localise against the whole map built so far, fused
-# with dead reckoning (core/localise/map_fix.h), and take the origin only from within 2 m; the
-# side look of explore-thesis.yaml (the wall the robot follows is on its right); and measure
+# with dead reckoning (core/localise/map_fix.h), take the origin only from within 2 m (and close
+# the loop only on a view of it from as near), and widen the map's association gate for far
+# sightings (10 cm plus 0.5 cm per square metre of range: 16 cm at 3.5 m); the side look of explore-thesis.yaml (the wall the robot follows is on its right); and measure
 # what turns and advances really turn only through a reference within 2 m (from 3-4 m the
 # facing's noise was learned as a drift, and a counter-turn against it sent seed 1 into a wall).
 mission:
   type: explore
   explore:
     camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
-    localise: {against_map: true, origin_max_range_m: 2.0}
+    localise: {against_map: true, origin_max_range_m: 2.0, association_gate_per_m2: 0.005}
     side_look: {pan_deg: -60, every_m: 0.2}
     orientation_adjust: {measure_max_range_m: 2.0}
     end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600}

@@ -116,9 +116,10 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
 // 3.1 m trajectory error, 27 of 29 markers misplaced).
 // Disabled until the scenario meets every expectation on seeds 1-10: with the side look, turns
-// measured only through references within 2 m and the loop closed only on a view of the origin
-// from within 2 m (scenarios/l-room-loop.yaml), no seed touches anything and seed 1 passes
-// here, but 5 of 10 seeds still miss the 2 / 5 cm bars. README, "Scenario runs".
+// measured only through references within 2 m, the loop closed only on a view of the origin
+// from within 2 m and an association gate growing with range (scenarios/l-room-loop.yaml), no
+// seed touches anything and seed 1 passes here, but 4 of 10 seeds still miss the 2 / 5 cm
+// bars. README, "Scenario runs".
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());

@@ -147,7 +147,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   if (auto f = config.Optional("localise")) {
     f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos",
                        "against_map", "map_max_gate_m", "origin_max_range_m", "advance_sd_per_m",
-                       "turn_sd_fraction", "evasion_yaw_sd_deg", "evasion_position_sd_m"});
+                       "association_gate_per_m2", "turn_sd_fraction", "evasion_yaw_sd_deg",
+                       "evasion_position_sd_m"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
     if (auto gate = f->Optional("heading_gate_deg"))
@@ -156,6 +157,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.against_map = f->BoolOr("against_map", o.against_map);
     o.origin_max_range_m = f->PositiveNumberOr("origin_max_range_m", o.origin_max_range_m);
     o.map_fix.max_gate_m = f->PositiveNumberOr("map_max_gate_m", o.map_fix.max_gate_m);
+    o.association_gate_per_m2 =
+        f->NonNegativeNumberOr("association_gate_per_m2", o.association_gate_per_m2);
     o.advance_sd_per_m = f->NonNegativeNumberOr("advance_sd_per_m", o.advance_sd_per_m);
     o.turn_sd_fraction = f->NonNegativeNumberOr("turn_sd_fraction", o.turn_sd_fraction);
     o.evasion_yaw_sd_rad = DegreesOr(*f, "evasion_yaw_sd_deg", o.evasion_yaw_sd_rad);

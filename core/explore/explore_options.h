@@ -128,6 +128,10 @@ struct ExploreOptions {
   // markers in view).
   bool against_map = false;
   localise::MapFixOptions map_fix;
+  // Ours: the map's association gate grows by this times a sighting's squared range
+  // (map::MapOptions::association_gate_per_m2; 0, the thesis's fixed gate, unless a config sets
+  // it).
+  double association_gate_per_m2 = 0.0;
   // Dead reckoning's uncertainty (one sigma), grown by each motion, gates the map's
   // association: metres per metre driven, the fraction of a turn in place, an evasion's
   // heading and position.

@@ -46,7 +46,8 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
                                                    "end: {loop_evasions: 5, "
                                                    "origin_within_photos: 12}\n"
                                                    "localise: {heading_gate_deg: 30, "
-                                                   "against_map: true, origin_max_range_m: 2}\n",
+                                                   "against_map: true, origin_max_range_m: 2, "
+                                                   "association_gate_per_m2: 0.005}\n",
                                                    "explore.yaml"));
   EXPECT_NEAR(o.orientation_deadband_rad, 4.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.orientation_turn_s, 0.1);
@@ -64,6 +65,7 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   EXPECT_EQ(o.match_gate_m, 0.15);
   EXPECT_TRUE(o.against_map);
   EXPECT_EQ(o.origin_max_range_m, 2.0);
+  EXPECT_EQ(o.association_gate_per_m2, 0.005);
 }
 
 TEST(ExploreOptions, BadFilesNameTheField) {

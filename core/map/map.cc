@@ -15,6 +15,9 @@ bool MapOptions::IsValid(std::string* error) const {
   if (!(association_gate_m > 0.0) || !std::isfinite(association_gate_m)) {
     return fail("association_gate_m must be positive");
   }
+  if (!(association_gate_per_m2 >= 0.0) || !std::isfinite(association_gate_per_m2)) {
+    return fail("association_gate_per_m2 must not be negative");
+  }
   if (sightings_to_confirm < 1) return fail("sightings_to_confirm must be at least 1");
   if (!(marker_side_m > 0.0) || !std::isfinite(marker_side_m)) {
     return fail("marker_side_m must be positive");
@@ -137,7 +140,9 @@ void MarkerMap::AddSighting(MarkerNode& node, const Observation& observation) {
 Association MarkerMap::AddObservation(const Observation& observation, int id,
                                       std::vector<int>& taken) {
   const Eigen::Vector2d xy = observation.T_map_marker.translation().head<2>();
-  const double gate = options_.association_gate_m;
+  const double range_m = observation.T_camera_marker.translation().norm();
+  const double gate =
+      options_.association_gate_m + options_.association_gate_per_m2 * range_m * range_m;
   const int detection = observation.detection;
 
   if (const int key = NearestIn(node_grid_, nodes_, id, xy, gate, taken); key >= 0) {

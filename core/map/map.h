@@ -24,9 +24,15 @@ namespace otslam::map {
 
 struct MapOptions {
   double association_gate_m = 0.10;  // thesis: the marker's size
-  int sightings_to_confirm = 2;      // thesis: seen at least twice
-  double marker_side_m = 0.10;       // black square's side, for reprojection
-  CameraMount mount;                 // the camera on the robot (robot model)
+  // Ours: the gate grows by this times the sighting's squared range (metres per square metre).
+  // A far sighting lands farther off, by range times the robot's heading error: in the
+  // L-shaped room, sightings more than 10 cm from their own node became second nodes of the
+  // same marker (the origin among them), each placed from its own views. 0: the thesis's fixed
+  // gate.
+  double association_gate_per_m2 = 0.0;
+  int sightings_to_confirm = 2;  // thesis: seen at least twice
+  double marker_side_m = 0.10;   // black square's side, for reprojection
+  CameraMount mount;             // the camera on the robot (robot model)
   bool IsValid(std::string* error) const;
 };
 

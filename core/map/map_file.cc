@@ -165,6 +165,10 @@ class MapFileReader {
     const Field o = root["options"];
     MapOptions options;
     options.association_gate_m = o["association_gate_m"].Number();
+    // Maps written before the growing gate have none.
+    if (o.Has("association_gate_per_m2")) {
+      options.association_gate_per_m2 = o["association_gate_per_m2"].Number();
+    }
     options.sightings_to_confirm = o["sightings_to_confirm"].Int(1, kMaxInt);
     options.marker_side_m = o["marker_side_m"].Number();
     const Field mount = o["mount"];
@@ -273,6 +277,7 @@ std::string MapToJson(const MarkerMap& map) {
                          {"format_version", kMapFormatVersion},
                          {"options",
                           {{"association_gate_m", o.association_gate_m},
+                           {"association_gate_per_m2", o.association_gate_per_m2},
                            {"sightings_to_confirm", o.sightings_to_confirm},
                            {"marker_side_m", o.marker_side_m},
                            {"mount",

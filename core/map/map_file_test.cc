@@ -68,6 +68,16 @@ TEST(MapFile, ResumedMapEndsAsTheUninterruptedOne) {
   std::filesystem::remove(file);
 }
 
+TEST(MapFile, KeepsTheGrowingGateAndReadsOlderFilesWithout) {
+  MapOptions options;
+  options.association_gate_per_m2 = 0.005;
+  const MarkerMap with(options);
+  EXPECT_EQ(MapFromJson(MapToJson(with), "map.json").options().association_gate_per_m2, 0.005);
+  nlohmann::json doc = nlohmann::json::parse(MapToJson(with));
+  doc["options"].erase("association_gate_per_m2");
+  EXPECT_EQ(MapFromJson(doc.dump(), "map.json").options().association_gate_per_m2, 0.0);
+}
+
 TEST(MapFile, RejectsTruncatedNewerAndInconsistentFiles) {
   const std::string text = MapToJson(BuildMap(MakeScene(SceneOptions{})));
   EXPECT_THAT(ErrorOf(text.substr(0, text.size() / 2)), HasSubstr("not valid JSON"));

@@ -121,6 +121,29 @@ TEST_F(MapByHand, TwoDetectionsInOnePhotoCannotShareANode) {
   EXPECT_EQ(map.Origin().times_seen(), 2);
 }
 
+TEST(MapGate, GrowsWithTheSightingsRange) {
+  MapOptions options;
+  options.association_gate_per_m2 = 0.005;  // 10 cm + 0.5 cm per m^2: about 16 cm at 3.4 m
+  MarkerMap map(options);
+  const Eigen::Isometry3d origin = MapFromOriginMarker(options.mount.height_m);
+  PhotoRecord first;
+  first.number = 1;
+  first.detections.push_back(SeenFrom(options, {0.8, 0.0, M_PI}, origin, 1));
+  map.AddFirstPhoto(first, 0);
+  const auto sighting = [&](int number, double range_m) {
+    PhotoRecord photo;
+    photo.number = number;
+    photo.robot = {range_m, 0.0, M_PI};
+    photo.detections.push_back(SeenFrom(options, photo.robot, Shifted(origin, 0.0, 0.14), 1));
+    return map.AddPhoto(photo).front().kind;
+  };
+  // 14 cm off: the origin from 3.5 m, another marker from 0.8 m.
+  EXPECT_EQ(sighting(2, 3.5), Association::Kind::kMatched);
+  EXPECT_EQ(sighting(3, 0.8), Association::Kind::kCandidate);
+  options.association_gate_per_m2 = -0.001;
+  EXPECT_FALSE(options.IsValid(nullptr));
+}
+
 TEST(MapSynthetic, ThesisArenaMapsEveryMarkerSeenTwiceOnce) {
   const SyntheticScene scene = MakeScene(SceneOptions{});
   const MarkerMap map = BuildMap(scene);

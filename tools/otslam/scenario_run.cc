@@ -61,6 +61,7 @@ class ProgressBar {
 map::MapOptions MapOptionsFor(const mission::Scenario& scenario) {
   map::MapOptions options;
   options.mount = scenario.explore.camera_mount;
+  options.association_gate_per_m2 = scenario.explore.association_gate_per_m2;
   return options;
 }
 
