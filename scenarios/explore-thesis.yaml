@@ -75,8 +75,8 @@ turn:
 # last chain_photos, those anchored on a marker fix first) and to the origin (eq. 3.4), by the
 # predicted global position and, loosely, heading. Ours: the thesis does not say. Ours, off
 # here (the thesis arena's 20-seed sweep is worse with it): against_map localises against the
-# whole map (core/localise/map_fix.h); origin_max_range_m (here unlimited) takes the origin
-# only from near. scenarios/l-room-loop.yaml turns both on.
+# whole map (core/localise/map_fix.h); origin_max_range_m (here unlimited) takes the origin,
+# and closes the loop on it, only from near. scenarios/l-room-loop.yaml turns both on.
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8,
            against_map: false}
 # (Ours, also: association_gate_per_m2, left out here, widens the map's 10 cm association gate

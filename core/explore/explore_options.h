@@ -110,7 +110,8 @@ struct ExploreOptions {
   // Ours: the map's origin is the first reference marker seen from no farther than this; a
   // marker's facing is read to a degree or so at 2 m but 3-4 degrees at 3.5 m, and the origin's
   // error turns the whole map (the L-shaped room's 4 m arm: the first pose 22 cm off). Photos
-  // before it are not localised. The thesis takes the first reference, however far.
+  // before it are not localised. The thesis takes the first reference, however far. The loop
+  // closes only on a view of the origin from as near (Explorer::Localise).
   double origin_max_range_m = std::numeric_limits<double>::infinity();
   double match_gate_m = 0.15;
   double origin_gate_m = 0.25;
