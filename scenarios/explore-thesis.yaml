@@ -10,6 +10,9 @@ camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
 reference: {wall_marker_id: 1, tie_deg: 2}
 
 # Orientation adjust (section 3.7.4): bang-bang, no action within 6 degrees, else a 0.1 s turn.
+# Ours: what an adjust turn and the advances really turn is measured from the reference's
+# facing; measure_max_range_m (left out here: any range) limits that to near references
+# (scenarios/l-room-loop.yaml: 2 m).
 orientation_adjust: {deadband_deg: 6, turn_s: 0.1}
 
 # Lateral adjust (section 3.7.5): keep 10 cm from markers beside the path (turn away, advance,
@@ -72,10 +75,12 @@ turn:
 # last chain_photos, those anchored on a marker fix first) and to the origin (eq. 3.4), by the
 # predicted global position and, loosely, heading. Ours: the thesis does not say. Ours, off
 # here (the thesis arena's 20-seed sweep is worse with it): against_map localises against the
-# whole map (core/localise/map_fix.h); origin_max_range_m (here unlimited) takes the origin
-# only from near. scenarios/l-room-loop.yaml turns both on.
+# whole map (core/localise/map_fix.h); origin_max_range_m (here unlimited) takes the origin,
+# and closes the loop on it, only from near. scenarios/l-room-loop.yaml turns both on.
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8,
            against_map: false}
+# (Ours, also: association_gate_per_m2, left out here, widens the map's 10 cm association gate
+# by that times a sighting's squared range.)
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
 # the path since the origin was chosen encloses at least loop_min_area_m2); budgets. Ours:

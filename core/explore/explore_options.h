@@ -21,6 +21,13 @@ struct ExploreOptions {
   // marker's facing error exceeds the dead band.
   double orientation_deadband_rad = 6.0 * M_PI / 180.0;
   double orientation_turn_s = 0.1;
+  // Ours: what a turn really did (an adjust's, and the drift of straight advances) is measured
+  // from the change of the reference's facing between two photos, but only when the reference
+  // is within this floor range in both: a facing is read to a degree or so at 2 m and 3-4
+  // degrees at 3.5 m, and over a 0.23 m advance such noise reads as a drift of 20-40 degrees a
+  // metre (the L-shaped room: a counter-turn of 1.8 degrees against a drift learned from far
+  // readings, where the robot turned 8, sent it into the south wall). Infinity: any range.
+  double turn_measure_max_range_m = std::numeric_limits<double>::infinity();
 
   // Lateral adjust (section 3.7.5): keep this clearance from markers beside the path ahead by
   // turning away, advancing and turning back.
@@ -103,7 +110,8 @@ struct ExploreOptions {
   // Ours: the map's origin is the first reference marker seen from no farther than this; a
   // marker's facing is read to a degree or so at 2 m but 3-4 degrees at 3.5 m, and the origin's
   // error turns the whole map (the L-shaped room's 4 m arm: the first pose 22 cm off). Photos
-  // before it are not localised. The thesis takes the first reference, however far.
+  // before it are not localised. The thesis takes the first reference, however far. The loop
+  // closes only on a view of the origin from as near (Explorer::Localise).
   double origin_max_range_m = std::numeric_limits<double>::infinity();
   double match_gate_m = 0.15;
   double origin_gate_m = 0.25;
@@ -121,6 +129,10 @@ struct ExploreOptions {
   // markers in view).
   bool against_map = false;
   localise::MapFixOptions map_fix;
+  // Ours: the map's association gate grows by this times a sighting's squared range
+  // (map::MapOptions::association_gate_per_m2; 0, the thesis's fixed gate, unless a config sets
+  // it).
+  double association_gate_per_m2 = 0.0;
   // Dead reckoning's uncertainty (one sigma), grown by each motion, gates the map's
   // association: metres per metre driven, the fraction of a turn in place, an evasion's
   // heading and position.
