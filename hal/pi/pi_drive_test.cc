@@ -2,6 +2,7 @@
 // and timing; refusals; the watchdog when the caller stalls; SIGINT; exit.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <condition_variable>
 #include <cstdio>
@@ -179,12 +180,13 @@ TEST(PiDrive, SigintStopsTheMotorsAndRefusesFurtherMotion) {
 
 TEST(PiDriveDeathTest, ExitWithRunningMotorsStopsThem) {
   // "fast" forks and runs the statement in the child, which builds the robot (and its threads)
-  // there. The only other threads at the fork are liblttng-ust's two idle listeners (loaded with
-  // libcamera); glibc's fork keeps malloc consistent. "threadsafe" would re-execute the test
-  // binary, which qemu-user cannot do (no binfmt handler: execv fails with ENOEXEC), so the
-  // emulated run could not check this.
+  // there. The only other threads at the fork can be liblttng-ust's two idle listeners, when a
+  // test before this one opened libcamera; glibc's fork keeps malloc consistent. "threadsafe" would
+  // re-execute the test binary, which qemu-user cannot do (no binfmt handler: execv fails with
+  // ENOEXEC), so the emulated run could not check this.
   GTEST_FLAG_SET(death_test_style, "fast");
-  const std::string log = ::testing::TempDir() + "pi_exit_writes.txt";
+  const std::string log =
+      ::testing::TempDir() + "pi_exit_writes." + std::to_string(::getpid()) + ".txt";
   std::remove(log.c_str());
   EXPECT_EXIT(
       {
@@ -200,6 +202,7 @@ TEST(PiDriveDeathTest, ExitWithRunningMotorsStopsThem) {
   std::vector<LineWrite> writes;
   for (LineWrite w; in >> w.line >> w.value;) writes.push_back(w);
   EXPECT_EQ(LatchedBytes(writes), (std::vector<uint8_t>{0x39, 0x00}));
+  std::remove(log.c_str());
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "hal/pi/servo.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -93,7 +95,8 @@ std::string Slurp(const std::filesystem::path& file) {
 }
 
 TEST(Servo, SysfsPwmWritesPeriodAndDuty) {
-  const std::filesystem::path chip = ::testing::TempDir() + "pwmchip_test";
+  const std::filesystem::path chip =
+      ::testing::TempDir() + "pwmchip_test." + std::to_string(::getpid());
   std::filesystem::remove_all(chip);
   std::filesystem::create_directories(chip / "pwm1");
   for (const char* name : {"enable", "period", "duty_cycle"}) std::ofstream(chip / "pwm1" / name);
@@ -111,10 +114,12 @@ TEST(Servo, SysfsPwmWritesPeriodAndDuty) {
   EXPECT_EQ(Slurp(chip / "pwm1/enable"), "1");
   EXPECT_TRUE(gpio.Writes().empty());
   EXPECT_EQ(clock.Now(), 300ms);
+  std::filesystem::remove_all(chip);
 }
 
 TEST(Servo, MissingSysfsChannelIsUnavailable) {
-  const std::filesystem::path chip = ::testing::TempDir() + "pwmchip_missing";
+  const std::filesystem::path chip =
+      ::testing::TempDir() + "pwmchip_missing." + std::to_string(::getpid());
   std::filesystem::remove_all(chip);
   EXPECT_EQ(SysfsPwm::Open(chip, 0, 20ms).status().code(), hal::StatusCode::kUnavailable);
 }
