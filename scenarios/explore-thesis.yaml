@@ -19,7 +19,13 @@ lateral_adjust: {clearance_m: 0.10, robot_half_width_m: 0.08, turn_s: 0.3, advan
 # Evasion (section 3.7.3): closer than 35 cm to the reference, turn left 90 degrees as two arc
 # turns of 0.5 s (Table 3.4: 46.19 deg each). G: the camera moves 7.071 cm forward and 17.071 cm
 # left while turning 90 degrees. Before turning, the camera pans 90 degrees left to photograph
-# what the robot will face (section 3.7.6), so the next photo can be chained to it.
+# what the robot will face (section 3.7.6), so the next photo can be chained to it (85 degrees
+# with the servo's end margin below). Ours: look_repeats, the camera pans ahead and back to
+# the look 3 times more, a photo each time: no marker is in both the photo ahead and the look
+# (in the thesis arena the nearest two on either side of the corner are 53-67 degrees apart
+# seen from the stop, the photo 56 degrees wide), so the walls on either side are tied only by
+# the pan between the two photos, which a servo misses by its own error at each move (an SG90:
+# about a degree); 4 of each, tied to each other by the markers they share, average it.
 evasion:
   distance_m: 0.35
   arc_s: 0.5
@@ -28,6 +34,7 @@ evasion:
   left_m: 0.17071
   turn_deg: 90
   look_pan_deg: 90
+  look_repeats: 3
 
 # Camera pan to verify (section 3.7.6): a marker seen for the first time is photographed again
 # with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
@@ -40,6 +47,11 @@ verify: {max_per_stop: 2}
 # long walls were seen from afar at a slant or not at all (thesis-test2: 9 markers on 6 of 20
 # seeds).
 side_look: {pan_deg: -60, every_m: 0.2}
+
+# Ours: the camera is panned no nearer than this to the servo's end stops (the K0073: +-90
+# degrees); a servo sent to its stop ends only short of it, a one-sided error that the joint
+# optimisation's pan prior would take for the map's shape.
+servo: {end_margin_deg: 5}
 
 # Ours: seconds to wait after every motion before a photo or an echo (the robot coasts for
 # about a quarter of a second once its motors stop; all photos of one stop must share a pose);

@@ -41,6 +41,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(std::abs(side_look_pan_rad) <= M_PI / 2.0,
                "side_look.pan_deg must be within [-90, 90]", error) &&
          Check(side_look_every_m >= 0.0, "side_look.every_m must not be negative", error) &&
+         Check(pan_end_margin_rad >= 0.0 && pan_end_margin_rad < M_PI / 4.0,
+               "servo.end_margin_deg must be within [0, 45)", error) &&
          Check(settle_s >= 0.0, "settle_s must not be negative", error) &&
          Check(blur_max_edge_px > 0.0, "blur_max_edge_px must be positive", error) &&
          Check(ultrasonic_threshold_m > 0.0, "ultrasonic.threshold_m must be positive", error) &&
@@ -66,8 +68,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
 ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   ExploreOptions o;
   config.ExpectOnlyKeys({"camera_mount", "reference", "orientation_adjust", "lateral_adjust",
-                         "evasion", "verify", "side_look", "photo", "ultrasonic", "advance", "turn",
-                         "localise", "end"});
+                         "evasion", "verify", "side_look", "servo", "photo", "ultrasonic",
+                         "advance", "turn", "localise", "end"});
   if (auto f = config.Optional("camera_mount")) {
     f->ExpectOnlyKeys({"forward_m", "left_m", "height_m", "pan_axis_forward_m", "tilt_deg"});
     localise::CameraMount& m = o.camera_mount;
@@ -95,8 +97,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.lateral_advance_s = f->PositiveNumberOr("advance_s", o.lateral_advance_s);
   }
   if (auto f = config.Optional("evasion")) {
-    f->ExpectOnlyKeys(
-        {"distance_m", "arc_s", "arcs", "forward_m", "left_m", "turn_deg", "look_pan_deg"});
+    f->ExpectOnlyKeys({"distance_m", "arc_s", "arcs", "forward_m", "left_m", "turn_deg",
+                       "look_pan_deg", "look_repeats"});
     o.evasion_distance_m = f->PositiveNumberOr("distance_m", o.evasion_distance_m);
     o.evasion_arc_s = f->PositiveNumberOr("arc_s", o.evasion_arc_s);
     if (auto arcs = f->Optional("arcs")) o.evasion_arcs = arcs->Integer(1, 10);
@@ -105,6 +107,7 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.evasion_turn_rad = DegreesOr(*f, "turn_deg", o.evasion_turn_rad);
     if (auto look = f->Optional("look_pan_deg"))
       o.evasion_look_pan_rad = look->Number(-90, 90) * kDeg;
+    if (auto n = f->Optional("look_repeats")) o.evasion_look_repeats = n->Integer(0, 10);
   }
   if (auto f = config.Optional("verify")) {
     f->ExpectOnlyKeys({"max_per_stop", "new_in_verifying"});
@@ -115,6 +118,10 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     f->ExpectOnlyKeys({"pan_deg", "every_m"});
     if (auto pan = f->Optional("pan_deg")) o.side_look_pan_rad = pan->Number(-90, 90) * kDeg;
     o.side_look_every_m = f->NonNegativeNumberOr("every_m", o.side_look_every_m);
+  }
+  if (auto f = config.Optional("servo")) {
+    f->ExpectOnlyKeys({"end_margin_deg"});
+    if (auto m = f->Optional("end_margin_deg")) o.pan_end_margin_rad = m->Number(0, 44) * kDeg;
   }
   if (auto f = config.Optional("photo")) {
     f->ExpectOnlyKeys({"settle_s", "retakes", "black_level", "blur_max_edge_px", "retake_empty"});

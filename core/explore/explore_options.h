@@ -41,6 +41,23 @@ struct ExploreOptions {
   // first photo after the turn shares markers with one taken before it (section 3.7.6). Zero
   // disables the look.
   double evasion_look_pan_rad = M_PI / 2.0;
+  // Ours: after the look, pan ahead and back to the look this many times more, a photo at each.
+  // When no marker is in both the photo ahead and the look (in the thesis arena none is: the
+  // nearest markers on either side of a corner are 53-67 degrees apart seen from the stop, the
+  // photo 56 degrees wide), the walls before and after the turn are tied only by the pan
+  // between the two photos, and a servo ends each move off its target by an error of its own
+  // (an SG90: about a degree); the joint optimisation's pan prior cannot tell it from the map's
+  // shape. The repeats, tied to the first two by the markers they share, each with fresh
+  // errors, let it average them. Zero: one look (the thesis's way).
+  int evasion_look_repeats = 0;
+
+  // Ours: the camera is never panned nearer than this to the servo's end stops (hal::PanRange);
+  // a pan beyond is taken at the margin. A servo's move ends off its target either way, except
+  // at its stop, where it can only end short: that one-sided error, at every evasion's look,
+  // turns each wall after a corner the same way against the one before, and the joint
+  // optimisation's pan prior, centred on the commanded angle, takes it for the map's shape.
+  // Zero: the whole range.
+  double pan_end_margin_rad = 0.0;
 
   // Camera pan to verify (section 3.7.6): markers the map sees for the first time are
   // photographed again, the camera panned toward them, at most this many per stop.

@@ -267,7 +267,11 @@ std::vector<size_t> Explorer::Emit(const PhotoRecord& photo) {
 
 bool Explorer::PanTo(double angle_rad, const char* why) {
   const hal::PanRange range = robot_.pan().Range();
-  hal::Status status = robot_.pan().SetAngle(std::clamp(angle_rad, range.min_rad, range.max_rad));
+  // Short of the end stops by the margin (a range narrower than two margins: its middle).
+  const double middle = 0.5 * (range.min_rad + range.max_rad);
+  const double low = std::min(range.min_rad + options_.pan_end_margin_rad, middle);
+  const double high = std::max(range.max_rad - options_.pan_end_margin_rad, middle);
+  hal::Status status = robot_.pan().SetAngle(std::clamp(angle_rad, low, high));
   return status.ok() || Fail(why, status);
 }
 
@@ -801,7 +805,19 @@ bool Explorer::Evade() {
     PhotoRecord look_photo;
     if (!Capture(State::kM, robot_.pan().Angle(), look_photo)) return false;
     Localise(look_photo);
-    if (!Verify(look_photo, Emit(look_photo)) || !PanTo(0.0, "C_m (camera pan)")) return false;
+    if (!Verify(look_photo, Emit(look_photo))) return false;
+    // Ahead and to the look again, each move with a fresh servo error (their new markers are
+    // the look's, already verified).
+    for (int repeat = 0; repeat < options_.evasion_look_repeats; ++repeat) {
+      for (const double pan_rad : {0.0, options_.evasion_look_pan_rad}) {
+        if (!PanTo(pan_rad, "C_m (camera pan)")) return false;
+        PhotoRecord again;
+        if (!Capture(State::kM, robot_.pan().Angle(), again)) return false;
+        Localise(again);
+        Emit(again);
+      }
+    }
+    if (!PanTo(0.0, "C_m (camera pan)")) return false;
   }
   for (int arc = 0; arc < options_.evasion_arcs; ++arc) {
     if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s * evasion_arc_scale_)) return false;
