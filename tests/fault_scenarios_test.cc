@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "core/map/map_file.h"
 #include "core/markers/marker_model.h"
 #include "core/mission/scenario.h"
+#include "sim/robot_model.h"
 #include "sim/sim_config.h"
 #include "tests/run_otslam.h"
 
@@ -71,9 +73,26 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   }
   // Stopped or not, the map the run saved loads.
   EXPECT_NO_THROW(otslam::map::LoadMap(out / "map.json"));
+  // A jittering servo is kept off its end stops, and every evasion's look is taken again with
+  // fresh servo errors (explore_options.h: pan_end_margin_rad, evasion_look_repeats).
+  const otslam::sim::SimConfig sim = otslam::sim::LoadSimConfig(scenario);
+  if (sim.faults.servo.jitter_sd_rad > 0.0 && r["completed"].get<bool>()) {
+    const otslam::explore::ExploreOptions explore = otslam::mission::LoadScenario(scenario).explore;
+    const double pan_max = otslam::sim::LoadRobotModel(sim.robot).camera.pan_max_rad;
+    const double look =
+        std::min(explore.evasion_look_pan_rad, pan_max - explore.pan_end_margin_rad);
+    int looks = 0;
+    const otslam::map::MarkerMap map = otslam::map::LoadMap(out / "map.json");
+    for (const otslam::map::PhotoRecord& photo : map.Photos()) {
+      EXPECT_LE(std::abs(photo.pan_rad), pan_max - explore.pan_end_margin_rad + 1e-9)
+          << "photo " << photo.number;
+      if (std::abs(photo.pan_rad - look) < 1e-9) ++looks;
+    }
+    EXPECT_GE(looks, explore.loop_evasions * (1 + explore.evasion_look_repeats));
+  }
   // Posters were in view (a foreign print reads as ID 5), and none was mapped: the report's
   // expectations count a map marker far from every true one of its ID as spurious.
-  if (!otslam::sim::LoadSimConfig(scenario).faults.posters.empty()) {
+  if (!sim.faults.posters.empty()) {
     EXPECT_GT(DetectionsOfId(out / "detections.tsv", otslam::markers::kUnknownMarkerId), 0);
     for (const char* map : {"mapped", "joint"}) {
       EXPECT_EQ(r[map]["markers_spurious"].get<int>(), 0) << map;
@@ -90,17 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                                            "dropped-photos", "battery-sag", "dead-camera", "glare",
                                            "shadow", "false-posters", "motion-blur", "origin-glare",
                                            "origin-shadow", "wheel-scrape", "wheel-scrape-hard",
-                                           "slow-left-side"),
-                         TestName);
-
-// Disabled: faults the exploration does not cope with yet, kept so that
-// `--gtest_also_run_disabled_tests` shows what happens, enabled when it copes
-// (docs/reliability.md has seeds 1-3 of each, release build, 14 Dec 2026):
-// servo-jitter: met on seeds 1 and 3; seed 2 ends at 3.3 cm RMS, 5.3 cm largest error and 4.5 %
-//   extent error, its joint BA at 0.08 px (the views, each linked through one marker, with a
-//   pan error each, do not pin the map down; the BA's pan estimate does not help).
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotCopedWithYet, FaultScenario,
-                         ::testing::Values("servo-jitter"),  // map off its bounds on seed 2
+                                           "slow-left-side", "servo-jitter"),
                          TestName);
 
 }  // namespace
