@@ -532,7 +532,7 @@ geometry::Pose2 Explorer::Straight(double signed_m) const {
   return geometry::Pose2{0.0, 0.0, half_turn} * geometry::Pose2{signed_m, 0.0, half_turn};
 }
 
-void Explorer::Localise(PhotoRecord& photo) {
+void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   const bool first_fix = !T_map_origin_;
   if (!T_map_origin_ && photo.reference &&
       localise::FloorDistance(photo.detections[*photo.reference].T_camera_marker) <=
@@ -554,7 +554,7 @@ void Explorer::Localise(PhotoRecord& photo) {
   // Dead reckoning's uncertainty, unless a marker fix says better.
   photo.position_sd_m = predicted_position_sd_m_;
   photo.yaw_sd_rad = predicted_yaw_sd_rad_;
-  if (still_anchored && options_.against_map) {
+  if (still_anchored && (options_.against_map || keep_stop_pose)) {
     // A robot that has not moved since an anchored photo is where that photo put it: a fix
     // through a marker seen with the camera panned would only add that marker's pose error
     // (2-4 degrees of facing from 2 m in a panned photo: 10-15 cm). The origin in view still
@@ -813,7 +813,9 @@ bool Explorer::Evade() {
         if (!PanTo(pan_rad, "C_m (camera pan)")) return false;
         PhotoRecord again;
         if (!Capture(State::kM, robot_.pan().Angle(), again)) return false;
-        Localise(again);
+        // From the look's pose: fixed afresh on the origin seen from 1.7 m at the last corner,
+        // the standing robot moved by 10-14 cm, and the marker ahead was mapped twice.
+        Localise(again, /*keep_stop_pose=*/true);
         Emit(again);
       }
     }

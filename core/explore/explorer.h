@@ -101,7 +101,9 @@ class Explorer {
   void PickReference();
   void CheckOrientation(Facts& facts);
   void CheckLateral(Facts& facts);
-  void Localise(PhotoRecord& photo);
+  // keep_stop_pose: a robot that has not moved since an anchored photo keeps that photo's pose
+  // (what localise.against_map does for every photo).
+  void Localise(PhotoRecord& photo, bool keep_stop_pose = false);
   bool UpdateMap();
   bool CheckAhead(Facts& facts);
   bool OrientationAdjust();
