@@ -813,9 +813,15 @@ bool Explorer::Evade() {
         if (!PanTo(pan_rad, "C_m (camera pan)")) return false;
         PhotoRecord again;
         if (!Capture(State::kM, robot_.pan().Angle(), again)) return false;
-        // From the look's pose: fixed afresh on the origin seen from 1.7 m at the last corner,
-        // the standing robot moved by 10-14 cm, and the marker ahead was mapped twice.
+        // The stop's pose, not a fresh fix: on the origin seen from 1.7 m at the last corner
+        // each look moved the standing robot by 10-14 cm, and the marker ahead was mapped twice.
         Localise(again, /*keep_stop_pose=*/true);
+        // Ahead, the pose of the photo ahead: the look itself may have been fixed afresh on
+        // such a far marker.
+        if (pan_rad == 0.0 && photo_.localised() && photo_.stop == again.stop) {
+          again.base = photo_.base;
+          again.T_map_camera = photo_.T_map_camera;
+        }
         Emit(again);
       }
     }
