@@ -267,7 +267,11 @@ std::vector<size_t> Explorer::Emit(const PhotoRecord& photo) {
 
 bool Explorer::PanTo(double angle_rad, const char* why) {
   const hal::PanRange range = robot_.pan().Range();
-  hal::Status status = robot_.pan().SetAngle(std::clamp(angle_rad, range.min_rad, range.max_rad));
+  // Short of the end stops by the margin (a range narrower than two margins: its middle).
+  const double middle = 0.5 * (range.min_rad + range.max_rad);
+  const double low = std::min(range.min_rad + options_.pan_end_margin_rad, middle);
+  const double high = std::max(range.max_rad - options_.pan_end_margin_rad, middle);
+  hal::Status status = robot_.pan().SetAngle(std::clamp(angle_rad, low, high));
   return status.ok() || Fail(why, status);
 }
 
@@ -537,7 +541,7 @@ geometry::Pose2 Explorer::Straight(double signed_m) const {
   return geometry::Pose2{0.0, 0.0, half_turn} * geometry::Pose2{signed_m, 0.0, half_turn};
 }
 
-void Explorer::Localise(PhotoRecord& photo) {
+void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   const bool first_fix = !T_map_origin_;
   if (!T_map_origin_ && photo.reference &&
       localise::FloorDistance(photo.detections[*photo.reference].T_camera_marker) <=
@@ -559,7 +563,7 @@ void Explorer::Localise(PhotoRecord& photo) {
   // Dead reckoning's uncertainty, unless a marker fix says better.
   photo.position_sd_m = predicted_position_sd_m_;
   photo.yaw_sd_rad = predicted_yaw_sd_rad_;
-  if (still_anchored && options_.against_map) {
+  if (still_anchored && (options_.against_map || keep_stop_pose)) {
     // A robot that has not moved since an anchored photo is where that photo put it: a fix
     // through a marker seen with the camera panned would only add that marker's pose error
     // (2-4 degrees of facing from 2 m in a panned photo: 10-15 cm). The origin in view still
@@ -814,7 +818,27 @@ bool Explorer::Evade() {
     PhotoRecord look_photo;
     if (!Capture(State::kM, robot_.pan().Angle(), look_photo)) return false;
     Localise(look_photo);
-    if (!Verify(look_photo, Emit(look_photo)) || !PanTo(0.0, "C_m (camera pan)")) return false;
+    if (!Verify(look_photo, Emit(look_photo))) return false;
+    // Ahead and to the look again, each move with a fresh servo error (their new markers are
+    // the look's, already verified).
+    for (int repeat = 0; repeat < options_.evasion_look_repeats; ++repeat) {
+      for (const double pan_rad : {0.0, options_.evasion_look_pan_rad}) {
+        if (!PanTo(pan_rad, "C_m (camera pan)")) return false;
+        PhotoRecord again;
+        if (!Capture(State::kM, robot_.pan().Angle(), again)) return false;
+        // The stop's pose, not a fresh fix: on the origin seen from 1.7 m at the last corner
+        // each look moved the standing robot by 10-14 cm, and the marker ahead was mapped twice.
+        Localise(again, /*keep_stop_pose=*/true);
+        // Ahead, the pose of the photo ahead: the look itself may have been fixed afresh on
+        // such a far marker.
+        if (pan_rad == 0.0 && photo_.localised() && photo_.stop == again.stop) {
+          again.base = photo_.base;
+          again.T_map_camera = photo_.T_map_camera;
+        }
+        Emit(again);
+      }
+    }
+    if (!PanTo(0.0, "C_m (camera pan)")) return false;
   }
   for (int arc = 0; arc < options_.evasion_arcs; ++arc) {
     if (!Drive(hal::Motion::kArcLeft, options_.evasion_arc_s * evasion_arc_scale_)) return false;
