@@ -101,9 +101,8 @@ TEST_P(FaultScenario, DoesWhatItExpects) {
   if (!HasFailure()) fs::remove_all(out);  // kept to look at when the test fails
 }
 
-// Faults the exploration copes with today: its own seed meets the scenario's expectations, and
-// so do most of seeds 1-3 (the maps' bars are met on about 6 seeds in 10 without any fault;
-// docs/reliability.md has each scenario's seeds).
+// Every fault scenario, at its own seed. Each also meets its expectations on seeds 1-3
+// (docs/reliability.md has each scenario's seeds; servo-jitter fails on one of seeds 6-10).
 INSTANTIATE_TEST_SUITE_P(Faults, FaultScenario,
                          ::testing::Values("missed-echoes", "spurious-echoes", "black-photos",
                                            "dropped-photos", "battery-sag", "dead-camera", "glare",
