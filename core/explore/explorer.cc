@@ -202,8 +202,11 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
   hal::Result<hal::Photo> shot = robot_.camera().Capture();
   std::vector<markers::MarkerDetection> detections;
   std::vector<bool> blurred;
-  bool first_empty = false;
-  for (int retake = 0;; ++retake) {
+  // Retakes of a late, black or blurred photo, which photo_retakes bounds. The one retake of an
+  // empty photo is not among them: a side look often shows a bare wall, and two dropped frames
+  // after it must not end the run.
+  int retakes = 0;
+  for (bool first = true;; first = false) {
     const bool late = !shot.ok() && shot.status().code() == hal::StatusCode::kTimeout;
     const bool black = shot.ok() && IsBlack(shot->image, options_.black_level);
     detections.clear();
@@ -212,13 +215,9 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
     const bool any_blurred = std::find(blurred.begin(), blurred.end(), true) != blurred.end();
     // A smear can hide every marker: a photo that shows none is taken once more.
     const bool empty =
-        shot.ok() && !black && detections.empty() && options_.retake_empty_photos && retake == 0;
-    // The retake of an empty photo is not one of photo_retakes: a side look often shows a bare
-    // wall, and two dropped frames after it must not end the run.
-    first_empty = first_empty || empty;
-    if (!(late || black || any_blurred || empty) ||
-        retake == options_.photo_retakes + (first_empty ? 1 : 0))
-      break;
+        shot.ok() && !black && detections.empty() && options_.retake_empty_photos && first;
+    if (!(late || black || any_blurred || empty)) break;
+    if (!empty && retakes++ == options_.photo_retakes) break;
     LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_ << " "
                             << (late    ? "did not come"
                                 : black ? "saw no light"
