@@ -119,7 +119,8 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // measured only through references within 2 m, the loop closed only on a view of the origin
 // from within 2 m and an association gate growing with range (scenarios/l-room-loop.yaml), no
 // seed touches anything and seed 1 passes here, but 4 of 10 seeds still miss the 2 / 5 cm
-// bars. README, "Scenario runs".
+// bars. docs/scenario-runs.md has every seed.
+// Disabled: 4 of seeds 1-10 miss the map bars (above).
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
