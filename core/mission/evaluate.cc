@@ -72,21 +72,25 @@ Evaluation Evaluate(const std::vector<MarkerPose>& map, const std::vector<Stampe
   double sum_squares = 0.0;
   const Eigen::Vector2d origin = T_world_map.translation().head<2>();
   double turn_dot = 0.0, turn_cross = 0.0;
+  std::vector<bool> true_matched(truth.size(), false);
   for (const MarkerPose& m : map) {
     const Eigen::Vector2d p = (T_world_map * m.pose).translation().head<2>();
     double nearest = std::numeric_limits<double>::infinity();
-    Eigen::Vector2d nearest_true = p;
-    for (const MarkerPose& t : truth) {
-      const Eigen::Vector2d q = t.pose.translation().head<2>();
-      if (t.id == m.id && (q - p).norm() < nearest) {
-        nearest = (q - p).norm();
-        nearest_true = q;
+    size_t nearest_index = 0;
+    for (size_t k = 0; k < truth.size(); ++k) {
+      const double distance = (truth[k].pose.translation().head<2>() - p).norm();
+      if (truth[k].id == m.id && distance < nearest) {
+        nearest = distance;
+        nearest_index = k;
       }
     }
     if (nearest > options.match_gate_m) {
       ++e.markers_spurious;
       continue;
     }
+    const Eigen::Vector2d nearest_true = truth[nearest_index].pose.translation().head<2>();
+    if (true_matched[nearest_index]) ++e.markers_duplicated;
+    true_matched[nearest_index] = true;
     ++e.markers_matched;
     sum_squares += nearest * nearest;
     e.marker_error_max_m = std::max(e.marker_error_max_m, nearest);

@@ -26,6 +26,9 @@ struct StampedPose {
 struct Evaluation {
   int markers_matched = 0;   // map markers paired with a true marker of the same ID
   int markers_spurious = 0;  // map markers with no true marker of their ID within the gate
+  // Matched map markers whose true marker another, nearer-listed map marker matched already:
+  // one marker mapped twice (re-seen beyond the association gate). Counted among the matched.
+  int markers_duplicated = 0;
   double marker_error_rms_m = 0.0;
   double marker_error_max_m = 0.0;
   Eigen::Vector2d extent_m = Eigen::Vector2d::Zero();  // world axes, from the wall markers

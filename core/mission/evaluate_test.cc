@@ -23,17 +23,19 @@ TEST(Evaluate, ThroughTheOriginsTruePoseWithoutFitting) {
   const Eigen::Isometry3d T_world_map = At(0.0, 0.6, M_PI / 2.0);
   std::vector<MarkerPose> map;
   for (const MarkerPose& m : truth) map.push_back({m.id, T_world_map.inverse() * m.pose});
-  // One marker 3 cm off, one spurious.
+  // One marker 3 cm off, one spurious, one mapped twice (2 cm from its first node).
   map[1].pose = map[1].pose * Eigen::Translation3d(0.0, 0.03, 0.0);
   map.push_back({3, At(5.0, 5.0)});
+  map.push_back({map[2].id, map[2].pose * Eigen::Translation3d(0.02, 0.0, 0.0)});
   const std::vector<StampedPose> true_path = {{0.0, {0.5, 0.6, 0.0}}, {2.0, {1.5, 0.6, 0.0}}};
   std::vector<StampedPose> estimate = {
       {1.0, geometry::Pose2::FromIsometry3(T_world_map.inverse() * At(1.0, 0.64))}};
   const Evaluation e = Evaluate(map, estimate, T_world_map, truth, true_path);
-  EXPECT_EQ(e.markers_matched, 5);
+  EXPECT_EQ(e.markers_matched, 6);
   EXPECT_EQ(e.markers_spurious, 1);
+  EXPECT_EQ(e.markers_duplicated, 1);
   EXPECT_NEAR(e.marker_error_max_m, 0.03, 1e-9);
-  EXPECT_NEAR(e.marker_error_rms_m, std::sqrt(0.03 * 0.03 / 5), 1e-9);
+  EXPECT_NEAR(e.marker_error_rms_m, std::sqrt((0.03 * 0.03 + 0.02 * 0.02) / 6), 1e-9);
   EXPECT_NEAR(e.extent_true_m.x(), 2.0, 1e-12);
   EXPECT_NEAR(e.extent_true_m.y(), 1.2, 1e-12);
   EXPECT_NEAR(e.extent_m.x(), 2.0, 1e-9);

@@ -34,6 +34,7 @@ nlohmann::json TruthJson(const std::optional<Evaluation>& truth) {
     j["marker_error_max_m"] = e.marker_error_max_m;
     j["markers_matched"] = e.markers_matched;
     j["markers_spurious"] = e.markers_spurious;
+    j["markers_duplicated"] = e.markers_duplicated;
     j["extent_m"] = {e.extent_m.x(), e.extent_m.y()};
     j["extent_true_m"] = {e.extent_true_m.x(), e.extent_true_m.y()};
     j["ate_m"] = e.ate_m;
@@ -111,6 +112,10 @@ void CheckExpectations(const Expectations& expect, bool have_truth, RunReport& r
   if (e.markers_spurious > 0) {
     failures.push_back(std::to_string(e.markers_spurious) +
                        " map markers lie far from every true marker of their ID");
+  }
+  if (e.markers_duplicated > 0) {
+    failures.push_back("markers mapped twice (two map markers nearest one true marker): " +
+                       std::to_string(e.markers_duplicated));
   }
   if (expect.max_marker_error_m && e.marker_error_max_m > *expect.max_marker_error_m) {
     failures.push_back("largest marker error " + Cm(e.marker_error_max_m) + " cm > " +
@@ -227,8 +232,9 @@ std::string ReportMarkdown(const RunReport& r) {
       }
       md << " |\n";
     };
-    truth_row("markers matched / spurious", [](const Evaluation& e) {
-      return std::to_string(e.markers_matched) + " / " + std::to_string(e.markers_spurious);
+    truth_row("markers matched / spurious / mapped twice", [](const Evaluation& e) {
+      return std::to_string(e.markers_matched) + " / " + std::to_string(e.markers_spurious) +
+             " / " + std::to_string(e.markers_duplicated);
     });
     truth_row("marker error RMS (cm)",
               [](const Evaluation& e) { return Cm(e.marker_error_rms_m); });

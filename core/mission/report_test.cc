@@ -71,6 +71,19 @@ TEST(Report, ASpuriousMarkerFailsTheMap) {
   EXPECT_THAT(r.failures[0], HasSubstr("2 map markers lie far from every true marker"));
 }
 
+// Two map nodes of one marker (a re-sighting beyond the association gate) make a wrong map even
+// when both lie near the truth.
+TEST(Report, AMarkerMappedTwiceFailsTheMap) {
+  RunReport r = Sample();
+  Expectations expect;
+  expect.max_marker_rms_m = 0.02;
+  r.joint.truth->markers_duplicated = 1;
+  CheckExpectations(expect, true, r);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_THAT(r.failures[0],
+              HasSubstr("markers mapped twice (two map markers nearest one true marker): 1"));
+}
+
 // A fault scenario's run must stop, and for the reason it names.
 TEST(Report, AStopMustHaveTheExpectedReason) {
   RunReport r = Sample();
