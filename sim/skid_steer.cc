@@ -11,6 +11,10 @@ constexpr double kGravity = 9.81;
 constexpr double kU = kBox2dUnitsPerMetre;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
+// A released robot slower than this stands still: 1 um/s, and a wheel 10 cm from the centre
+// as slow.
+constexpr double kRestSpeedMps = 1e-6;
+constexpr double kRestYawRateRadps = 1e-5;
 
 b2Vec2 ToB2(const Eigen::Vector2d& p) {
   return b2Vec2(static_cast<float>(p.x() * kU), static_cast<float>(p.y() * kU));
@@ -145,7 +149,26 @@ void SkidSteer::SetScrape(double left_n, double right_n) {
   scrape_n_ = {left_n, right_n};
 }
 
+bool SkidSteer::AtRest() const {
+  if (duty_[0] != 0.0 || duty_[1] != 0.0 || side_speed_mps_[0] != 0.0 ||
+      side_speed_mps_[1] != 0.0) {
+    return false;
+  }
+  const b2Vec2 v = chassis_->GetLinearVelocity();
+  if (v.x != 0.0f || v.y != 0.0f || chassis_->GetAngularVelocity() != 0.0f) return false;
+  for (const b2ContactEdge* edge = chassis_->GetContactList(); edge != nullptr; edge = edge->next) {
+    if (edge->contact->IsTouching()) return false;
+  }
+  return true;
+}
+
 void SkidSteer::Step(double motor_factor) {
+  // At rest every force below is exactly zero and Box2D would integrate zero velocities: the
+  // step would leave every number as it is, so it is skipped.
+  if (AtRest()) {
+    motor_current_a_ = 0.0;
+    return;
+  }
   const MotorModel& motor = model_.motor;
   const FrictionModel& friction = model_.friction;
   const double h = model_.physics_step_s / substeps_;
@@ -208,6 +231,14 @@ void SkidSteer::Step(double motor_factor) {
     w += h * torque / inertia;
   }
   motor_current_a_ = current / substeps_;
+  // Stiction: under the regularised friction a released robot with its wheels held creeps on
+  // (a time constant of about 0.1 s) without ever stopping; below these speeds it stands, and
+  // the steps it stands for are skipped (half of a thesis run's steps: photos, servo, waits).
+  if (duty_[0] == 0.0 && duty_[1] == 0.0 && side_speed_mps_[0] == 0.0 &&
+      side_speed_mps_[1] == 0.0 && std::hypot(vx, vy) < kRestSpeedMps &&
+      std::abs(w) < kRestYawRateRadps) {
+    vx = vy = w = 0.0;
+  }
 
   chassis_->SetLinearVelocity(b2Vec2(static_cast<float>(vx * kU), static_cast<float>(vy * kU)));
   chassis_->SetAngularVelocity(static_cast<float>(w));

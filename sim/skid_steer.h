@@ -66,6 +66,8 @@ class SkidSteer {
   class ContactListener;
   void AddStaticBox(b2Body* body, const Eigen::Vector2d& centre, double half_x, double half_y,
                     double angle, std::string name);
+  // Nothing moves, nothing drives and nothing touches: a step would change nothing.
+  bool AtRest() const;
   // How many friction sub-steps a physics step needs for the explicit friction to stay stable.
   int FrictionSubsteps() const;
 

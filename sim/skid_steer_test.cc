@@ -36,6 +36,29 @@ TEST(SkidSteer, StraightDriveGoesStraightAndStops) {
   EXPECT_TRUE(physics.TakeTouches().empty());
 }
 
+// The released robot creeps ever slower under the regularised friction; stiction stops it
+// for good, so that the steps of a standing robot change nothing (and are skipped).
+TEST(SkidSteer, AReleasedRobotComesToRestAndStays) {
+  const RobotModel model = DefaultModel();
+  SkidSteer physics(MakeSquareRoom({-5, -5}, {5, 5}), model, {0.0, 0.0, 0.0});
+  physics.SetDuty(0.6, 0.4);  // an arc: it both moves and turns
+  for (int i = 0; i < 400; ++i) physics.Step(1.0);
+  physics.SetDuty(0.0, 0.0);
+  for (int i = 0; i < std::lround(3.0 / model.physics_step_s); ++i) physics.Step(1.0);
+  EXPECT_EQ(physics.Velocity().norm(), 0.0);
+  EXPECT_EQ(physics.YawRate(), 0.0);
+  const geometry::Pose2 rest = physics.Pose();
+  for (int i = 0; i < 1000; ++i) physics.Step(1.0);
+  EXPECT_EQ(physics.Pose().x, rest.x);
+  EXPECT_EQ(physics.Pose().y, rest.y);
+  EXPECT_EQ(physics.Pose().yaw, rest.yaw);
+  EXPECT_EQ(physics.MotorCurrent(), 0.0);
+  // And it starts again when driven.
+  physics.SetDuty(0.5, 0.5);
+  for (int i = 0; i < 100; ++i) physics.Step(1.0);
+  EXPECT_GT(physics.Velocity().norm(), 0.01);
+}
+
 TEST(SkidSteer, TurnInPlaceTurnsAboutTheCentre) {
   const RobotModel model = DefaultModel();
   SkidSteer physics(MakeSquareRoom({-5, -5}, {5, 5}), model, {1.0, 2.0, 0.0});
