@@ -55,6 +55,7 @@ nlohmann::json FiguresJson(const OptimisationFigures& f) {
   j["images"] = f.images;
   j["observations"] = f.observations;
   j["outliers"] = f.outliers;
+  j["merged"] = f.merged;
   j["iterations"] = f.iterations;
   j["rms_initial_px"] = f.rms_initial_px;
   j["rms_final_px"] = f.rms_final_px;
@@ -191,10 +192,10 @@ std::string ReportMarkdown(const RunReport& r) {
   row("images", std::to_string(r.images), std::to_string(r.images),
       std::to_string(kThesisTest1.images), std::to_string(kThesisTest2.images));
   both(
-      "markers placed / views used / left out",
+      "markers placed / views used / left out / merged",
       [](const OptimisationFigures& f) {
         return std::to_string(f.markers) + " / " + std::to_string(f.observations) + " / " +
-               std::to_string(f.outliers);
+               std::to_string(f.outliers) + " / " + std::to_string(f.merged);
       },
       "-", "-");
   both("iterations", integer(&OptimisationFigures::iterations),

@@ -23,6 +23,7 @@ struct OptimisationFigures {
   int images = 0;        // photos whose views were used
   int observations = 0;  // marker views used
   int outliers = 0;      // views left out as not explained by the solution (joint only)
+  int merged = 0;        // nodes found to be a marker mapped twice and merged (joint only)
   int iterations = 0;
   double rms_initial_px = 0.0;
   double rms_final_px = 0.0;

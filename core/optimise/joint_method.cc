@@ -31,6 +31,9 @@ bool JointOptions::IsValid(std::string* error) const {
   if (!(outlier_px > 0.0) || outlier_rounds < 0) {
     return fail("joint optimisation: outlier_px must be positive and outlier_rounds not negative");
   }
+  if (!(merge_within_m >= 0.0) || !(merge_facing_rad >= 0.0)) {
+    return fail("joint optimisation: merge_within_m and merge_facing_rad must not be negative");
+  }
   if (max_iterations < 1 || !(function_tolerance > 0.0)) {
     return fail("joint optimisation: iterations and tolerance must be positive");
   }
@@ -155,6 +158,39 @@ void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3
   }
 }
 
+// Finds the nodes the solution shows to be one marker mapped twice (JointOptions::merge_within_m)
+// and moves each later node's views onto the earlier one. Returns the {kept, merged} node
+// indices; the merged nodes are no longer linked.
+std::vector<std::array<int, 2>> MergeCoincidentNodes(
+    const map::MarkerMap& map, const std::vector<std::array<double, 6>>& marker,
+    const JointOptions& options, std::vector<bool>& linked, std::vector<View>& views) {
+  std::vector<std::array<int, 2>> merged;
+  if (options.merge_within_m <= 0.0) return merged;
+  const int n_nodes = static_cast<int>(linked.size());
+  std::vector<int> into(n_nodes, -1);
+  for (int b = 1; b < n_nodes; ++b) {
+    if (!linked[b]) continue;
+    const Eigen::Isometry3d pose_b = FromPoseBlock(marker[b].data());
+    for (int a = 0; a < b; ++a) {
+      if (!linked[a] || map.Nodes()[a].id != map.Nodes()[b].id) continue;
+      const Eigen::Isometry3d pose_a = FromPoseBlock(marker[a].data());
+      const double apart = (pose_a.translation() - pose_b.translation()).head<2>().norm();
+      const double turned = std::abs(
+          geometry::WrapAngle(map::MarkerFacingYaw(pose_a) - map::MarkerFacingYaw(pose_b)));
+      if (apart < options.merge_within_m && turned < options.merge_facing_rad) {
+        into[b] = a;
+        merged.push_back({a, b});
+        linked[b] = false;
+        break;
+      }
+    }
+  }
+  for (View& v : views) {
+    if (into[v.node] >= 0) v.node = into[v.node];
+  }
+  return merged;
+}
+
 // No view left that places anything relative to the origin (every view of the origin ambiguous,
 // or left out as unexplained): nothing can be placed, and the solver has no gauge to hold.
 OptimisedMap Unanchored(const map::MarkerMap& map, int dropped_ambiguous, int dropped_outliers) {
@@ -236,7 +272,16 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   double pixel_sd_px = 0.0;
   const bool use_odometry = options.odometry_sd_m > 0.0 && options.odometry_sd_rad > 0.0;
   std::unique_ptr<ceres::LossFunction> odometry_loss;
-  std::vector<Eigen::Vector2d> sigmas;  // of the placed markers at the last solution, if known
+  std::vector<Eigen::Vector2d> sigmas;     // of the placed markers at the last solution, if known
+  std::vector<std::array<int, 2>> merged;  // node indices {kept, merged}
+  // A solution the loop would accept: does it show a marker mapped twice? Then again, merged.
+  auto merges_more = [&] {
+    const std::vector<std::array<int, 2>> more =
+        MergeCoincidentNodes(map, marker, options, linked, views);
+    merged.insert(merged.end(), more.begin(), more.end());
+    if (!more.empty()) sigmas.clear();
+    return !more.empty();
+  };
   for (;;) {
     sigmas.clear();
     problem = std::make_unique<ceres::Problem>(problem_options);
@@ -288,11 +333,17 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
       kept = views;
     }
     if (kept.size() == views.size()) {
-      if (with_odometry || !use_odometry) break;
+      if (with_odometry || !use_odometry) {
+        if (merges_more()) continue;
+        break;
+      }
       // Do the views alone pin every marker down? Where they do, the robot's estimate of its
       // motion (a few centimetres off per stop) would only blur them.
       sigmas = FloorSigmas(*problem, solved, marker, PlacedNodes(linked));
-      if (LargestSigma(sigmas) <= options.odometry_above_sigma_m) break;
+      if (LargestSigma(sigmas) <= options.odometry_above_sigma_m) {
+        if (merges_more()) continue;
+        break;
+      }
       pixel_sd_px = std::max(ReprojectionRms(views, camera, points, camera_from_marker),
                              options.min_pixel_sd_px);
       continue;  // again, with the odometry
@@ -307,6 +358,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   OptimisationSummary& summary = result.summary;
   summary.dropped_ambiguous = dropped;
   summary.dropped_outliers = outliers;
+  summary.merged_nodes = static_cast<int>(merged.size());
   summary.rms_initial_px = rms_initial_px;
   summary.iterations = iterations;
   summary.converged = solved.termination_type == ceres::CONVERGENCE;
@@ -314,11 +366,16 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   summary.rms_final_px = ReprojectionRms(views, camera, points, camera_from_marker);
   summary.rms_final_map_px = summary.rms_final_px;
 
+  std::vector<bool> merged_away(n_nodes, false);
+  for (const auto& [kept, gone] : merged) {
+    merged_away[gone] = true;
+    result.merged_keys.push_back({map.Nodes()[kept].key, map.Nodes()[gone].key});
+  }
   for (int n = 0; n < n_nodes; ++n) {
     if (linked[n]) {
       result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
                                 FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
-    } else {
+    } else if (!merged_away[n]) {
       result.unplaced_keys.push_back(map.Nodes()[n].key);
     }
   }

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,7 @@ struct OptimisationSummary {
   int observations = 0;       // marker views used
   int dropped_ambiguous = 0;  // views left out for ambiguity (joint only)
   int dropped_outliers = 0;   // views the first solution could not explain (joint only)
+  int merged_nodes = 0;       // nodes found to be a marker mapped twice (joint only)
   int iterations = 0;         // Levenberg-Marquardt iterations (thesis: summed over the views)
   // Reprojection RMS over every point of the views used, pixels. Initial: the map as built
   // (each node's global pose seen through each photo's estimated camera). Final: thesis, its
@@ -67,6 +69,9 @@ struct OptimisedMap {
   // Nodes that could not be placed: no chain of shared photos links them to the origin, or all
   // their views were dropped. They keep their map pose and are not in `markers`.
   std::vector<int> unplaced_keys;
+  // Joint only: {kept, merged} node keys of each marker found mapped twice (merge_within_m).
+  // The merged node's views place the kept one; it is in neither `markers` nor `unplaced_keys`.
+  std::vector<std::array<int, 2>> merged_keys;
   // One pose per map photo (map.Photos() order): optimised where the photo took part,
   // otherwise the map's estimate.
   std::vector<geometry::Pose2> robot;
@@ -115,6 +120,15 @@ struct JointOptions {
   // rest solved again, at most `outlier_rounds` times. Good views end within a pixel.
   double outlier_px = 3.0;
   int outlier_rounds = 2;
+  // Two nodes of one ID that a solution places within `merge_within_m` of each other on the
+  // floor, facing within `merge_facing_rad`, are one marker mapped twice: re-seen when the map's
+  // estimate had drifted beyond its association gate, it became a second node, and the views
+  // that see both have placed them together. The later node's views are given the earlier's
+  // pose and the problem solved again. Two printed markers cannot be that close: with 10 cm
+  // squares and their quiet zones, the centres of two on one wall lie 15 cm apart at least.
+  // 0 merges nothing.
+  double merge_within_m = 0.05;
+  double merge_facing_rad = 30.0 * M_PI / 180.0;
   int max_iterations = 100;
   double function_tolerance = 1e-8;
   bool compute_uncertainty = true;  // covariance of the marker positions (costs a few ms)

@@ -150,6 +150,46 @@ TEST(Optimise, ReSeeingTheOriginClosesTheLoop) {
   EXPECT_GT(map.Origin().times_seen(), 1) << "the loop must end in view of the origin";
 }
 
+// The same drift behind the thesis's 10 cm gate: re-seen at the end of the loop, some markers
+// became second nodes. The views that see both place them together, and the joint BA merges
+// them into one marker each.
+TEST(Optimise, JointMergesAMarkerMappedTwice) {
+  SceneOptions options;
+  options.drift_xy_m = 0.006;
+  options.drift_yaw_rad = 0.012;
+  options.reset_at_origin = false;
+  options.seed = 4;
+  const SyntheticScene scene = map::MakeScene(options);
+  const map::MarkerMap map = map::BuildMap(scene);
+  std::map<int, int> nodes_of_true;
+  for (const map::MarkerNode& node : map.Nodes()) ++nodes_of_true[map::TrueMarkerOf(scene, node)];
+  int twice = 0;
+  for (const auto& [true_marker, nodes] : nodes_of_true) twice += nodes - 1;
+  ASSERT_GT(twice, 0) << "the scene should map some marker twice";
+
+  JointOptions keep_apart;
+  keep_apart.merge_within_m = 0.0;
+  const OptimisedMap apart = OptimiseJoint(map, scene.options.camera, keep_apart);
+  EXPECT_EQ(apart.markers.size(), map.Nodes().size());
+  EXPECT_TRUE(apart.merged_keys.empty());
+
+  const OptimisedMap merged = OptimiseJoint(map, scene.options.camera);
+  EXPECT_EQ(merged.summary.merged_nodes, twice);
+  ASSERT_EQ(merged.merged_keys.size(), static_cast<size_t>(twice));
+  EXPECT_EQ(merged.markers.size(), nodes_of_true.size());
+  EXPECT_TRUE(merged.unplaced_keys.empty());
+  for (const auto& [kept, gone] : merged.merged_keys) {
+    EXPECT_EQ(map::TrueMarkerOf(scene, *map.FindNode(kept)),
+              map::TrueMarkerOf(scene, *map.FindNode(gone)))
+        << "nodes " << kept << " and " << gone << " are two markers";
+    EXPECT_EQ(merged.Find(gone), nullptr);
+  }
+  EXPECT_LT(merged.summary.rms_final_px, 1.0);
+  const PositionErrors e = ResultErrors(scene, map, merged);
+  EXPECT_LE(e.rms, 0.02);
+  EXPECT_LE(e.max, 0.05);
+}
+
 TEST(Optimise, MarkersWithNoChainToTheOriginAreReportedNotPlaced) {
   const SyntheticScene scene = map::MakeScene(SceneOptions{});
   map::MarkerMap map = map::BuildMap(scene);

@@ -29,6 +29,7 @@ json OptimisedMapToJson(const OptimisedMap& result, const map::MarkerMap& map) {
                         {"observations", s.observations},
                         {"dropped_ambiguous", s.dropped_ambiguous},
                         {"dropped_outliers", s.dropped_outliers},
+                        {"merged_nodes", s.merged_nodes},
                         {"iterations", s.iterations},
                         {"rms_initial_px", s.rms_initial_px},
                         {"rms_final_px", s.rms_final_px},
@@ -44,6 +45,7 @@ json OptimisedMapToJson(const OptimisedMap& result, const map::MarkerMap& map) {
           {"summary", summary},
           {"markers", markers},
           {"unplaced_keys", result.unplaced_keys},
+          {"merged_keys", result.merged_keys},
           {"robot", robot}};
 }
 

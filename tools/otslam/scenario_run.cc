@@ -117,6 +117,7 @@ mission::OptimisationFigures FiguresOf(const optimise::OptimisationSummary& s) {
   f.images = s.images;
   f.observations = s.observations;
   f.outliers = s.dropped_outliers;
+  f.merged = s.merged_nodes;
   f.iterations = s.iterations;
   f.rms_initial_px = s.rms_initial_px;
   f.rms_final_px = s.rms_final_px;
