@@ -31,8 +31,10 @@ bool JointOptions::IsValid(std::string* error) const {
   if (!(outlier_px > 0.0) || outlier_rounds < 0) {
     return fail("joint optimisation: outlier_px must be positive and outlier_rounds not negative");
   }
-  if (!(merge_within_m >= 0.0) || !(merge_facing_rad >= 0.0)) {
-    return fail("joint optimisation: merge_within_m and merge_facing_rad must not be negative");
+  if (!(merge_within_sides >= 0.0 && merge_within_sides < 1.0) || !(merge_facing_rad >= 0.0)) {
+    return fail(
+        "joint optimisation: merge_within_sides must be in [0, 1) (two markers are a side apart "
+        "at least) and merge_facing_rad not negative");
   }
   if (max_iterations < 1 || !(function_tolerance > 0.0)) {
     return fail("joint optimisation: iterations and tolerance must be positive");
@@ -158,14 +160,15 @@ void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3
   }
 }
 
-// Finds the nodes the solution shows to be one marker mapped twice (JointOptions::merge_within_m)
+// Finds the nodes the solution shows to be one marker mapped twice (merge_within_sides)
 // and moves each later node's views onto the earlier one. Returns the {kept, merged} node
 // indices; the merged nodes are no longer linked.
 std::vector<std::array<int, 2>> MergeCoincidentNodes(
     const map::MarkerMap& map, const std::vector<std::array<double, 6>>& marker,
     const JointOptions& options, std::vector<bool>& linked, std::vector<View>& views) {
   std::vector<std::array<int, 2>> merged;
-  if (options.merge_within_m <= 0.0) return merged;
+  const double within_m = options.merge_within_sides * map.options().marker_side_m;
+  if (within_m <= 0.0) return merged;
   const int n_nodes = static_cast<int>(linked.size());
   std::vector<int> into(n_nodes, -1);
   for (int b = 1; b < n_nodes; ++b) {
@@ -177,7 +180,7 @@ std::vector<std::array<int, 2>> MergeCoincidentNodes(
       const double apart = (pose_a.translation() - pose_b.translation()).head<2>().norm();
       const double turned = std::abs(
           geometry::WrapAngle(map::MarkerFacingYaw(pose_a) - map::MarkerFacingYaw(pose_b)));
-      if (apart < options.merge_within_m && turned < options.merge_facing_rad) {
+      if (apart < within_m && turned < options.merge_facing_rad) {
         into[b] = a;
         merged.push_back({a, b});
         linked[b] = false;

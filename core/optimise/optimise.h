@@ -69,7 +69,7 @@ struct OptimisedMap {
   // Nodes that could not be placed: no chain of shared photos links them to the origin, or all
   // their views were dropped. They keep their map pose and are not in `markers`.
   std::vector<int> unplaced_keys;
-  // Joint only: {kept, merged} node keys of each marker found mapped twice (merge_within_m).
+  // Joint only: {kept, merged} node keys of each marker found mapped twice (merge_within_sides).
   // The merged node's views place the kept one; it is in neither `markers` nor `unplaced_keys`.
   std::vector<std::array<int, 2>> merged_keys;
   // One pose per map photo (map.Photos() order): optimised where the photo took part,
@@ -120,15 +120,16 @@ struct JointOptions {
   // rest solved again, at most `outlier_rounds` times. Good views end within a pixel.
   double outlier_px = 3.0;
   int outlier_rounds = 2;
-  // Two nodes of one ID that a solution places within `merge_within_m` of each other on the
-  // floor, facing within `merge_facing_rad`, are one marker mapped twice: re-seen when the map's
-  // estimate had drifted beyond its association gate, it became a second node, and the views
-  // that see both have placed them together. The later node's views are given the earlier's
-  // pose and the problem solved again. Two printed markers cannot be that close: with 10 cm
-  // squares and their quiet zones, the centres of two on one wall lie 15 cm apart at least.
-  // 0 merges nothing.
-  double merge_within_m = 0.05;
-  double merge_facing_rad = 30.0 * M_PI / 180.0;
+  // Two nodes of one ID that a solution places within `merge_within_sides` marker sides
+  // (MapOptions::marker_side_m) of each other on the floor, facing within `merge_facing_rad`,
+  // are one marker mapped twice: re-seen when the map's estimate had drifted beyond its
+  // association gate, it became a second node, and the views that see both have placed them
+  // together. The later node's views are given the earlier's pose and the problem solved again.
+  // Two printed markers facing the same way cannot be that close: their squares would overlap
+  // (with quiet zones their centres lie 1.5 sides apart at least); two on the faces of a box's
+  // corner face 90 degrees apart. 0 merges nothing.
+  double merge_within_sides = 0.75;
+  double merge_facing_rad = 45.0 * M_PI / 180.0;
   int max_iterations = 100;
   double function_tolerance = 1e-8;
   bool compute_uncertainty = true;  // covariance of the marker positions (costs a few ms)

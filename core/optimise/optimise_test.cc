@@ -75,6 +75,10 @@ TEST(Optimise, OptionsAreChecked) {
   joint.max_ambiguity = 0.0;
   EXPECT_FALSE(joint.IsValid(&why));
   EXPECT_NE(why.find("max_ambiguity"), std::string::npos);
+  joint = JointOptions{};
+  joint.merge_within_sides = 1.0;
+  EXPECT_FALSE(joint.IsValid(&why));
+  EXPECT_NE(why.find("merge_within_sides"), std::string::npos);
   ThesisOptions thesis;
   thesis.max_iterations_per_view = 0;
   EXPECT_FALSE(thesis.IsValid(&why));
@@ -168,7 +172,7 @@ TEST(Optimise, JointMergesAMarkerMappedTwice) {
   ASSERT_GT(twice, 0) << "the scene should map some marker twice";
 
   JointOptions keep_apart;
-  keep_apart.merge_within_m = 0.0;
+  keep_apart.merge_within_sides = 0.0;
   const OptimisedMap apart = OptimiseJoint(map, scene.options.camera, keep_apart);
   EXPECT_EQ(apart.markers.size(), map.Nodes().size());
   EXPECT_TRUE(apart.merged_keys.empty());
