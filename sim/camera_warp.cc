@@ -4,6 +4,7 @@
 #include <cassert>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 namespace otslam::sim {
@@ -15,6 +16,30 @@ constexpr double kMaxReprojectionPx = 0.02;
 bool HasDistortion(const camera::CameraModel& camera) {
   return std::any_of(camera.distortion.begin(), camera.distortion.end(),
                      [](double d) { return d != 0.0; });
+}
+
+// cv::remap's fixed-point maps of the rays through `pinhole`: what cv::convertMaps(CV_16SC2)
+// makes of the float map (fx x + cx, fy y + cy), in one pass without that map, which for a 2x2
+// supersampled photo is 10 MB of memory to fault in and write. Each coordinate in 1/32 px
+// (INTER_TAB_SIZE), rounded to nearest even as convertMaps rounds; map1 holds the whole pixels,
+// map2 the index of the fractions' bilinear weights.
+void FixedPointMaps(const cv::Mat& rays, const camera::CameraModel& pinhole, cv::Mat& map1,
+                    cv::Mat& map2) {
+  map1.create(rays.size(), CV_16SC2);
+  map2.create(rays.size(), CV_16UC1);
+  constexpr int kBits = cv::INTER_BITS, kTab = cv::INTER_TAB_SIZE;
+  for (int v = 0; v < rays.rows; ++v) {
+    const cv::Vec2f* xy = rays.ptr<cv::Vec2f>(v);
+    cv::Vec2s* whole = map1.ptr<cv::Vec2s>(v);
+    std::uint16_t* fraction = map2.ptr<std::uint16_t>(v);
+    for (int u = 0; u < rays.cols; ++u) {
+      const float x = static_cast<float>(pinhole.fx * xy[u][0] + pinhole.cx);
+      const float y = static_cast<float>(pinhole.fy * xy[u][1] + pinhole.cy);
+      const int ix = cv::saturate_cast<int>(x * kTab), iy = cv::saturate_cast<int>(y * kTab);
+      whole[u] = {cv::saturate_cast<short>(ix >> kBits), cv::saturate_cast<short>(iy >> kBits)};
+      fraction[u] = static_cast<std::uint16_t>((iy & (kTab - 1)) * kTab + (ix & (kTab - 1)));
+    }
+  }
 }
 
 }  // namespace
@@ -94,16 +119,7 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
       cv::resize(rays, fine_rays, cv::Size(camera.width * ss, camera.height * ss), 0, 0,
                  cv::INTER_LINEAR);
     }
-    const camera::CameraModel& ph = warp.pinhole;
-    cv::Mat map(fine_rays.rows, fine_rays.cols, CV_32FC2);
-    for (int v = 0; v < fine_rays.rows; ++v) {
-      for (int u = 0; u < fine_rays.cols; ++u) {
-        const cv::Vec2f xy = fine_rays.at<cv::Vec2f>(v, u);
-        map.at<cv::Vec2f>(v, u) = {static_cast<float>(ph.fx * xy[0] + ph.cx),
-                                   static_cast<float>(ph.fy * xy[1] + ph.cy)};
-      }
-    }
-    cv::convertMaps(map, cv::Mat(), warp.map1, warp.map2, CV_16SC2);
+    FixedPointMaps(fine_rays, warp.pinhole, warp.map1, warp.map2);
   }
   return warps;
 }
