@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
@@ -252,19 +254,30 @@ class MapFileReader {
   }
 };
 
-std::string MapToJson(const MarkerMap& map) {
-  const MapOptions& o = map.options();
-  json photos = json::array();
-  for (const PhotoRecord& p : map.Photos()) {
-    json detections = json::array();
-    for (const auto& d : p.detections) detections.push_back(DetectionToJson(d));
-    photos.push_back({{"number", p.number},
-                      {"robot", Pose2ToJson(p.robot)},
-                      {"pan_rad", p.pan_rad},
-                      {"turns", p.turns},
-                      {"stop", p.stop},
-                      {"detections", detections}});
+namespace {
+
+// A photo's object as it stands in the file's photo array: dump(1) at the array's depth (two),
+// so each of its lines, the first included, is indented two spaces more. JSON strings hold no
+// raw newline: every newline is a line break of the layout.
+std::string PhotoText(const PhotoRecord& p) {
+  json detections = json::array();
+  for (const auto& d : p.detections) detections.push_back(DetectionToJson(d));
+  const json photo = {{"number", p.number},   {"robot", Pose2ToJson(p.robot)},
+                      {"pan_rad", p.pan_rad}, {"turns", p.turns},
+                      {"stop", p.stop},       {"detections", detections}};
+  std::string text = "  ";
+  for (const char c : photo.dump(1)) {
+    text += c;
+    if (c == '\n') text += "  ";
   }
+  return text;
+}
+
+// The whole file, `photo_texts` being PhotoText of each of map.Photos(): what json::dump(1) gives
+// for the document with the photos in it, the photos' array spliced in as text (the document's
+// keys are sorted, so "photos" is its last, at depth one).
+std::string MapText(const MarkerMap& map, const std::vector<std::string>& photo_texts) {
+  const MapOptions& o = map.options();
   json nodes = json::array(), candidates = json::array();
   for (const MarkerNode& n : map.Nodes()) nodes.push_back(NodeToJson(n));
   for (const MarkerNode& n : map.Candidates()) candidates.push_back(NodeToJson(n));
@@ -288,11 +301,30 @@ std::string MapToJson(const MarkerMap& map) {
                              {"tilt_rad", o.mount.tilt_rad}}}}},
                          {"origin_height_m", map.origin_height_m()},
                          {"next_key", next_key},
-                         {"photos", photos},
+                         {"photos", json::array()},
                          {"nodes", nodes},
                          {"candidates", candidates},
                          {"client_state", map.client_state()}};
-  return document.dump(1) + "\n";
+  std::string text = document.dump(1);
+  constexpr std::string_view kEmptyPhotos = "\n \"photos\": []\n}";
+  if (!text.ends_with(kEmptyPhotos)) throw std::logic_error("map file: \"photos\" is not last");
+  if (photo_texts.empty()) return text + "\n";
+  text.resize(text.size() - 4);  // the empty array's "[]\n}"
+  text += "[\n";
+  for (size_t i = 0; i < photo_texts.size(); ++i) {
+    if (i > 0) text += ",\n";
+    text += photo_texts[i];
+  }
+  text += "\n ]\n}\n";
+  return text;
+}
+
+}  // namespace
+
+std::string MapToJson(const MarkerMap& map) {
+  std::vector<std::string> photo_texts;
+  for (const PhotoRecord& p : map.Photos()) photo_texts.push_back(PhotoText(p));
+  return MapText(map, photo_texts);
 }
 
 MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& origin) {
@@ -313,6 +345,21 @@ MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& orig
 
 void SaveMap(const std::filesystem::path& file, const MarkerMap& map) {
   io::WriteFileAtomically(file, MapToJson(map));
+}
+
+void MapSaver::Save(const MarkerMap& map) {
+  const std::vector<PhotoRecord>& photos = map.Photos();
+  // Photos are only ever appended to a map: the texts kept are those of its first photos, unless
+  // this is another map (fewer photos, or another photo where the last kept one was).
+  if (photo_texts_.size() > photos.size() ||
+      (!photo_texts_.empty() && photos[photo_texts_.size() - 1].number != last_number_)) {
+    photo_texts_.clear();
+  }
+  for (size_t i = photo_texts_.size(); i < photos.size(); ++i) {
+    photo_texts_.push_back(PhotoText(photos[i]));
+  }
+  if (!photos.empty()) last_number_ = photos.back().number;
+  io::WriteFileAtomically(file_, MapText(map, photo_texts_));
 }
 
 MarkerMap LoadMap(const std::filesystem::path& file) {

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/map/map.h"
 
@@ -26,6 +28,19 @@ nlohmann::json Pose2ToJson(const geometry::Pose2& pose);  // [x, y, yaw]
 
 // Written with io::WriteFileAtomically.
 void SaveMap(const std::filesystem::path& file, const MarkerMap& map);
+// SaveMap of one growing map again and again (a run saves it after every photo), the same bytes,
+// each photo encoded once: its text is kept for the next save, since photos are only appended
+// (encoding the whole photo log at every save made a run's saving quadratic in its photos).
+class MapSaver {
+ public:
+  explicit MapSaver(std::filesystem::path file) : file_(std::move(file)) {}
+  void Save(const MarkerMap& map);
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::string> photo_texts_;  // of the map's first photos, as they stand in the file
+  int last_number_ = 0;                   // the number of the last of those photos
+};
 // Throws io::InputError when the file cannot be read or is not a valid map.
 MarkerMap LoadMap(const std::filesystem::path& file);
 

@@ -24,6 +24,48 @@ std::string ErrorOf(const std::string& text) {
   return "no error";
 }
 
+TEST(MapFile, TextIsTheJsonLibrarysOwnLayoutOfIt) {
+  // The photo log is spliced in as text: the whole must still be json::dump(1) of the document.
+  MarkerMap map = BuildMap(MakeScene(SceneOptions{}));
+  map.set_client_state({{"photos", nlohmann::json::array()}, {"state", "C_a"}});
+  const std::string text = MapToJson(map);
+  EXPECT_EQ(nlohmann::json::parse(text).dump(1) + "\n", text);
+  const MarkerMap empty(map.options());
+  EXPECT_EQ(nlohmann::json::parse(MapToJson(empty)).dump(1) + "\n", MapToJson(empty));
+}
+
+std::string FileText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(MapFile, SaverWritesWhatSaveMapWritesAfterEveryPhoto) {
+  const SyntheticScene scene = MakeScene(SceneOptions{});
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "otslam_map_saver.json";
+  MapSaver saver(file);
+  MarkerMap map(scene.options.map);
+  saver.Save(map);
+  EXPECT_EQ(FileText(file), MapToJson(map));
+  map.AddFirstPhoto(scene.photos[0], 0);
+  for (size_t k = 0; k < scene.photos.size(); ++k) {
+    if (k > 0) map.AddPhoto(scene.photos[k]);
+    map.set_client_state({{"last_photo", static_cast<int>(k)}});
+    saver.Save(map);
+    ASSERT_EQ(FileText(file), MapToJson(map)) << "after photo " << k;
+  }
+  // Another map, with fewer photos, or as many but others: its own photos are written.
+  MarkerMap fewer(scene.options.map);
+  fewer.AddFirstPhoto(scene.photos[0], 0);
+  saver.Save(fewer);
+  EXPECT_EQ(FileText(file), MapToJson(fewer));
+  MarkerMap other(scene.options.map);
+  other.AddFirstPhoto(scene.photos[1], 0);
+  saver.Save(other);
+  EXPECT_EQ(FileText(file), MapToJson(other));
+  std::filesystem::remove(file);
+}
+
 TEST(MapFile, RoundTripKeepsEverything) {
   MarkerMap map = BuildMap(MakeScene(SceneOptions{}));
   map.set_client_state({{"state", "C_a"}, {"photo", 44}});

@@ -205,6 +205,7 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const bool resumed = request.resume && fs::exists(map_file);
   map::MarkerMap the_map =
       resumed ? map::LoadMap(map_file) : map::MarkerMap(MapOptionsFor(scenario));
+  map::MapSaver map_saver(map_file);
   std::vector<explore::PhotoRecord> photos;
   // A resumed explorer counts its motions from zero again: its stops follow the map's.
   const int stop_offset =
@@ -243,7 +244,7 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
         }
         the_map.set_client_state(
             {{"scenario", scenario.name}, {"last_photo", p.number}, {"evasions", p.evasions}});
-        map::SaveMap(map_file, the_map);
+        map_saver.Save(the_map);
         progress.Show(p.evasions, p.number, p.stamp_s, explore::PoseSourceName(p.source));
         std::vector<size_t> first_seen;
         for (const map::Association& a : associations) {
@@ -261,7 +262,7 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   });
   // Saved before the first photo: a run whose camera never answers still leaves a loadable
   // (empty) map, as a run killed at any moment does.
-  if (!resumed) map::SaveMap(map_file, the_map);
+  if (!resumed) map_saver.Save(the_map);
   if (resumed && the_map.HasOrigin()) {
     explorer.SetOrigin(the_map.Origin().T_map_marker);
     if (!the_map.Photos().empty()) explorer.SetFirstPhotoNumber(the_map.Photos().back().number + 1);
