@@ -1,8 +1,12 @@
 // otslam: the one program users run. Parses the command line, sets the log level, runs the
 // chosen subcommand and maps every outcome to the documented exit codes.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "core/io/input_error.h"
@@ -78,6 +82,32 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace otslam::cli
 
+namespace otslam::cli {
+
+// The heap grows into 2 MB pages where the kernel has them: touching fresh memory costs a page
+// fault per 4 kB page otherwise (21 600 of them in a thesis-test1 run, a tenth of its CPU time on
+// this machine's virtualised page faults). The kernel gives huge pages to memory advised so
+// (transparent_hugepage "madvise", the usual setting), as glibc's tunable glibc.malloc.hugetlb=1
+// does for every heap extension; the heap is grown once here by more than a run's peak, and
+// that range advised, instead. Only address space is taken: a page is backed when first touched.
+void HeapInHugePages() {
+  constexpr size_t kHugePage = 2 << 20, kReserve = 192 << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  mallopt(M_TOP_PAD, kReserve);
+  // Larger than the heap's free top, smaller than the mmap threshold: the heap grows by it and
+  // the pad, and keeps both when it is freed (224 MB, under the trim threshold). Written to, or
+  // the compiler drops the unused pair.
+  void* grow = std::malloc(32 << 20);
+  if (grow) static_cast<volatile char*>(grow)[0] = 0;
+  std::free(grow);
+  mallopt(M_TOP_PAD, 128 << 10);  // glibc's default again
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
+  if (end > first) madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+}
+
+}  // namespace otslam::cli
+
 int main(int argc, char** argv) {
   // Freed memory stays with the process for the next allocation: a simulated run allocates and
   // frees photo-sized buffers (hundreds of kilobytes to megabytes) at every photo, which glibc
@@ -85,5 +115,6 @@ int main(int argc, char** argv) {
   // a thesis-test1 run's CPU time. The run's peak memory is the same.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  otslam::cli::HeapInHugePages();
   return otslam::cli::Main(argc, argv);
 }
