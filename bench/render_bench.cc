@@ -5,11 +5,19 @@
 // distortion maps). Process CPU time, so llvmpipe's threads would be counted if it had any (the
 // renderer runs it in the calling thread unless LP_NUM_THREADS says otherwise); on one core:
 //     taskset -c 0 build/release/bench/render_bench
+// With --accuracy instead: how well the detector reads the markers of the photos (ID, points and
+// facing against the truth), so that a cheaper photo can be shown to read as well:
+//     build/release/bench/render_bench --accuracy
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string_view>
+#include <vector>
 
+#include "core/markers/detector.h"
 #include "sim/camera_mount.h"
 #include "sim/camera_warp.h"
 #include "sim/renderer.h"
@@ -103,7 +111,135 @@ BENCHMARK(BM_SetUpAndFirstPhoto)
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 
+// Whether the sight line from `eye` to a marker's centre `target` crosses a box (seen from
+// above; the last centimetre is left out, where the line meets a box's marker).
+bool HiddenByABox(const World& world, const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector2d a = eye.head<2>();
+  const Eigen::Vector2d b = target.head<2>() - 0.01 * (target - eye).head<2>().normalized();
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return u.x() * v.y() - u.y() * v.x();
+  };
+  for (const Box& box : world.boxes) {
+    const auto c = box.Footprint();
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d p = c[k], q = c[(k + 1) % 4];
+      if (cross(b - a, p - a) * cross(b - a, q - a) < 0 &&
+          cross(q - p, a - p) * cross(q - p, b - p) < 0) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return NAN;
+  const auto k = static_cast<size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+// Photos from a grid of robot poses over the arena (every 20 cm, eight headings, the default
+// options and noise), each detected; every marker whose square lies wholly in the photo, faces
+// the camera within 70 degrees and spans at least 20 px is expected. Prints the detection count,
+// wrong IDs, detections of no marker, the six points' error against their true projections and
+// the error of the marker's facing (the angle between the detected and the true normals).
+int Accuracy() {
+  const World& world = Arena();
+  Renderer renderer(world, DefaultRendererOptions());
+  const camera::CameraModel camera = camera::ThesisCamera();
+  CameraMountModel mount;
+  mount.height_m = 0.13;
+  mount.forward_m = 0.06;
+  std::mt19937_64 rng(1);
+  int photos = 0, expected = 0, found = 0, wrong_id = 0, strays = 0;
+  std::vector<double> point_px, facing_deg;
+  for (double x = 0.2; x < 2.0; x += 0.2) {
+    for (double y = 0.2; y < 1.2; y += 0.2) {
+      for (int heading = 0; heading < 8; ++heading) {
+        const Eigen::Vector2d base(x, y);
+        if (std::any_of(world.boxes.begin(), world.boxes.end(), [&](const Box& box) {
+              return (Eigen::Vector2d(box.pose.x, box.pose.y) - base).cwiseAbs().maxCoeff() <
+                     box.size_m.head<2>().maxCoeff() / 2 + 0.15;
+            })) {
+          break;  // the robot would stand in a box
+        }
+        const Eigen::Isometry3d T_world_camera =
+            CameraPoseInWorld({x, y, heading * std::numbers::pi / 4}, 0.0, mount);
+        const cv::Mat image = renderer.RenderCamera(T_world_camera, camera, rng);
+        ++photos;
+        auto detections = markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions());
+        for (const PlacedMarker& marker : world.markers) {
+          const Eigen::Isometry3d truth = T_world_camera.inverse() * marker.T_world_marker;
+          const Eigen::Vector3d normal = -truth.linear().col(2);  // out of the surface
+          if (truth.translation().z() < 0.05 || normal.dot(-truth.translation().normalized()) <
+                                                    std::cos(70 * std::numbers::pi / 180)) {
+            continue;
+          }
+          const auto points = markers::MarkerFramePoints(marker.id, marker.side_m);
+          const double h = marker.side_m / 2;
+          const Eigen::Vector3d square[4] = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+          bool inside = true;
+          double side_px = 1e9;
+          for (int k = 0; k < 4; ++k) {
+            const Eigen::Vector2d p = camera.Project(truth * square[k]);
+            inside = inside && p.x() >= 2 && p.y() >= 2 && p.x() < 638 && p.y() < 478;
+            side_px = std::min(side_px, (p - camera.Project(truth * square[(k + 1) % 4])).norm());
+          }
+          if (!inside || side_px < 20 ||
+              HiddenByABox(world, T_world_camera.translation(),
+                           marker.T_world_marker.translation())) {
+            continue;
+          }
+          ++expected;
+          const Eigen::Vector2d centre = camera.Project(truth.translation());
+          const auto seen = std::find_if(detections.begin(), detections.end(), [&](const auto& d) {
+            return (d.centroid - centre).norm() < 0.3 * side_px;
+          });
+          if (seen == detections.end()) continue;  // missed (or hidden by a box)
+          ++found;
+          if (seen->id != marker.id) {
+            ++wrong_id;
+          } else {
+            for (int i = 0; i < markers::kPointsPerMarker; ++i) {
+              point_px.push_back((seen->points[i] - camera.Project(truth * points[i])).norm());
+            }
+            const Eigen::Vector3d n = seen->T_camera_marker.linear().col(2);
+            facing_deg.push_back(std::acos(std::clamp(n.dot(truth.linear().col(2)), -1.0, 1.0)) *
+                                 180 / std::numbers::pi);
+          }
+          detections.erase(seen);
+        }
+        // What is left: markers not expected (cut by the photo's edge, small, grazing) or none.
+        for (const auto& d : detections) {
+          strays += std::none_of(world.markers.begin(), world.markers.end(), [&](const auto& m) {
+            const Eigen::Vector3d c = T_world_camera.inverse() * m.T_world_marker.translation();
+            return c.z() > 0.05 && (camera.Project(c) - d.centroid).norm() < 30;
+          });
+        }
+      }
+    }
+  }
+  std::printf(
+      "%d photos: %d of %d expected markers detected, %d wrong IDs, %d detections of no"
+      " marker\n",
+      photos, found, expected, wrong_id, strays);
+  std::printf("point error px: median %.4f, p95 %.4f, max %.4f (%zu points)\n",
+              Quantile(point_px, 0.5), Quantile(point_px, 0.95), Quantile(point_px, 1.0),
+              point_px.size());
+  std::printf("facing error deg: median %.3f, p95 %.3f, max %.3f\n", Quantile(facing_deg, 0.5),
+              Quantile(facing_deg, 0.95), Quantile(facing_deg, 1.0));
+  return 0;
+}
+
 }  // namespace
 }  // namespace otslam::sim
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 2 && std::string_view(argv[1]) == "--accuracy") return otslam::sim::Accuracy();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
