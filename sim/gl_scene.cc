@@ -2,13 +2,12 @@
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
-// osmesa.h brings GL/gl.h; glext.h declares glGenerateMipmap and the anisotropy tokens.
+// osmesa.h brings GL/gl.h; glext.h declares glGenerateMipmap and the framebuffer calls.
 #include <GL/glext.h>
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstring>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -108,10 +107,6 @@ GlScene::GlScene(const World& world, const RendererOptions& options)
   if (!context_) throw std::runtime_error("OSMesa: cannot create an offscreen OpenGL context");
   window_.assign(kWindow * kWindow * 4, 0);
   MakeCurrent();
-  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
-  if (extensions && std::strstr(extensions, "GL_EXT_texture_filter_anisotropic")) {
-    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max_anisotropy_);
-  }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // Overrides the textures' own trilinear filtering for Filtering::kNearestMipmap.
@@ -189,10 +184,9 @@ Eigen::Vector3d GlScene::Shade(const Eigen::Vector3d& albedo_rgb, const Eigen::V
 namespace {
 
 // Fills texture `id` with an 8-bit grey (luminance: a quarter of RGBA's bytes) or RGB image,
-// mipmapped (trilinear) and anisotropically filtered up to `anisotropy` samples (1: off). Stored
-// as RGBA, llvmpipe runs a sixth fewer instructions per photo under valgrind (its AVX2 code) but
-// takes the same CPU time here (AVX-512), and the set-up takes longer.
-void UploadTexture(unsigned id, const cv::Mat& image, float anisotropy) {
+// mipmapped (trilinear). Stored as RGBA, llvmpipe runs a sixth fewer instructions per photo under
+// valgrind (its AVX2 code) but takes the same CPU time here (AVX-512), and the set-up takes longer.
+void UploadTexture(unsigned id, const cv::Mat& image) {
   assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
   assert(image.isContinuous());
   glBindTexture(GL_TEXTURE_2D, id);
@@ -208,29 +202,12 @@ void UploadTexture(unsigned id, const cv::Mat& image, float anisotropy) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  if (anisotropy > 1.0f) {
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy);
-  }
 }
 
 unsigned NewTexture() {
   GLuint id = 0;
   glGenTextures(1, &id);
   return id;
-}
-
-// The printed marker's albedo (ink and paper), grey. Kept for the process: the bitmap is drawn
-// at 16x and area-averaged, tens of milliseconds per ID, and every renderer wants the same ones.
-cv::Mat MarkerAlbedo(int id, int square, int quiet) {
-  static std::mutex mutex;
-  static std::map<std::tuple<int, int, int>, cv::Mat> done;
-  const std::lock_guard<std::mutex> lock(mutex);
-  cv::Mat& albedo = done[std::make_tuple(id, square, quiet)];
-  if (albedo.empty()) {
-    markers::RenderMarkerBitmap(id, square, quiet)
-        .convertTo(albedo, CV_8U, kPaperAlbedo - kInkAlbedo, 255.0 * kInkAlbedo);
-  }
-  return albedo;
 }
 
 }  // namespace
@@ -301,7 +278,7 @@ void GlScene::BakeVisiblePatches(const Eigen::Isometry3d& T_world_camera,
   };
   std::erase_if(unbaked_, [&](const UnbakedPatch& p) {
     if (!in_view(p)) return false;
-    UploadTexture(p.texture, Bake(p.patch), 1.0f);
+    UploadTexture(p.texture, Bake(p.patch));
     return true;
   });
 }
@@ -385,17 +362,14 @@ void GlScene::BuildStaticScene() {
     patches.push_back({lid, AddPatch(lid)});
   }
 
-  // Before the display list: it would record the uploads and repeat them at every call.
-  for (const auto& marker : world_.markers) MarkerTexture(marker);
-  // Front to back as seen from inside the arena: markers, boxes, walls, floor, so that what is
-  // hidden (the wall under each marker, what the boxes hide) fails the depth test before it is
-  // shaded: a photo 12 % less CPU, mostly at 2x2 (4 % at one sample alone; how llvmpipe gains is
-  // not clear: clearing the depth over pixels nobody reads gained nothing, README). Render draws
-  // this list with GL_LESS, under which the first drawn wins a tie of depths as the last did
-  // under GL_LEQUAL in the reverse order: the same pixels.
+  // Front to back as seen from inside the arena: markers (drawn by Render just before), boxes,
+  // walls, floor, so that what is hidden (the wall under each marker, what the boxes hide) fails
+  // the depth test before it is shaded: a photo 12 % less CPU, mostly at 2x2 (4 % at one sample
+  // alone; how llvmpipe gains is not clear: clearing the depth over pixels nobody reads gained
+  // nothing, README). Render draws this list with GL_LESS, under which the first drawn wins a tie
+  // of depths as the last did under GL_LEQUAL in the reverse order: the same pixels.
   static_list_ = glGenLists(1);
   glNewList(static_list_, GL_COMPILE);
-  DrawMarkers(world_.markers, Eigen::Isometry3d::Identity());
   glEnable(GL_TEXTURE_2D);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   for (auto it = patches.rbegin(); it != patches.rend(); ++it) draw_patch(it->first, it->second);
@@ -474,60 +448,146 @@ bool GlScene::HidesTheExterior(const Eigen::Vector3d& camera) const {
   return inside;
 }
 
-unsigned GlScene::MarkerTexture(const PlacedMarker& marker) {
-  const int square = options_.marker_texels;
-  const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
-  const auto key = std::make_tuple(marker.id, square, quiet);
-  if (auto it = marker_textures_.find(key); it != marker_textures_.end()) return it->second;
-  // The texture holds the albedo of printed ink and paper; the light comes from the corners.
-  const unsigned id = NewTexture();
-  UploadTexture(id, MarkerAlbedo(marker.id, square, quiet),
-                std::min(max_anisotropy_, static_cast<float>(options_.marker_anisotropy)));
-  textures_.push_back(id);
-  marker_textures_[key] = id;
-  return id;
+namespace {
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
 }
 
-void GlScene::DrawMarkers(std::span<const PlacedMarker> markers,
-                          const Eigen::Isometry3d& T_world_frame) {
-  if (markers.empty()) return;
-  std::vector<std::pair<unsigned, const PlacedMarker*>> by_texture;
-  for (const PlacedMarker& marker : markers) by_texture.push_back({MarkerTexture(marker), &marker});
-  std::stable_sort(by_texture.begin(), by_texture.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  glEnable(GL_TEXTURE_2D);
-  // Lit at the corners: OpenGL clamps vertex colours to 1, so a marker under more light than
-  // makes white read full scale saturates at its paper's albedo.
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  // Drawn on its surface's plane: the polygon offset wins the depth test without moving it.
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(-1.0f, -4.0f);
-  for (size_t k = 0; k < by_texture.size(); ++k) {
-    if (k == 0 || by_texture[k].first != by_texture[k - 1].first) {
-      if (k > 0) glEnd();
-      glBindTexture(GL_TEXTURE_2D, by_texture[k].first);
-      glBegin(GL_QUADS);
-    }
-    const PlacedMarker& marker = *by_texture[k].second;
+// The point where the lines n_a . (p - v) = d_a and n_b . (p - v) = d_b meet: a polygon's
+// vertex `v` with its two edges moved along their normals.
+Eigen::Vector2d Offset(const Eigen::Vector2d& v, const Eigen::Vector2d& n_a, double d_a,
+                       const Eigen::Vector2d& n_b, double d_b) {
+  Eigen::Matrix2d m;
+  m << n_a.x(), n_a.y(), n_b.x(), n_b.y();
+  return v + m.inverse() * Eigen::Vector2d(d_a, d_b);
+}
+
+}  // namespace
+
+void GlScene::AppendMarkers(std::span<const PlacedMarker> markers,
+                            const Eigen::Isometry3d& T_world_frame,
+                            const Eigen::Isometry3d& T_world_camera,
+                            const camera::CameraModel& pinhole, MarkerMesh* mesh) const {
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  for (const PlacedMarker& marker : markers) {
     const Eigen::Isometry3d T_world_marker = T_world_frame * marker.T_world_marker;
-    const int square = options_.marker_texels;
-    const int quiet = static_cast<int>(std::lround(marker.quiet_zone_m / marker.side_m * square));
-    // The quad's half side: the black square's exactly, plus the quiet zone as the texture has it.
-    const double half = marker.side_m / 2 + quiet * marker.side_m / square;
-    const Eigen::Vector3d normal = -T_world_marker.linear().col(2);
-    const double corners[4][2] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
-    for (const auto& c : corners) {
-      const Eigen::Vector3d p = T_world_marker * Eigen::Vector3d(c[0], c[1], 0.0);
-      Colour(Shade(Eigen::Vector3d::Ones(), p, normal));
-      // Texture row 0 is the bitmap's top row: marker y = -half.
-      glTexCoord2d((c[0] + half) / (2 * half), (c[1] + half) / (2 * half));
-      Vertex(p);
+    const Eigen::Vector3d normal = -T_world_marker.linear().col(2);  // out of its surface
+    if (normal.dot(T_world_camera.translation() - T_world_marker.translation()) <= 0.0) continue;
+    // Pixels per metre along the marker's x and y at its centre (the pinhole's Jacobian).
+    const Eigen::Vector3d centre = T_camera_world * T_world_marker.translation();
+    const double z = std::max(centre.z(), kNear);
+    Eigen::Matrix2d jacobian;
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::Vector3d d = T_camera_world.linear() * T_world_marker.linear().col(axis);
+      jacobian(0, axis) = pinhole.fx * (d.x() - centre.x() * d.z() / z) / z;
+      jacobian(1, axis) = pinhole.fy * (d.y() - centre.y() * d.z() / z) / z;
     }
+    // The ramp's width across an edge along `t`, metres on the marker: one pixel across the
+    // edge's image, at most `limit`.
+    auto ramp = [&](const Eigen::Vector2d& t, const Eigen::Vector2d& n, double limit) {
+      const Eigen::Vector2d jt = jacobian * t;
+      const double across = std::abs(Cross(jt.normalized(), jacobian * n));
+      return across * limit > 1.0 ? 1.0 / across : limit;
+    };
+    auto add = [&](std::vector<float>* out, double albedo, const Eigen::Vector2d& m) {
+      const Eigen::Vector3d p = T_world_marker * Eigen::Vector3d(m.x(), m.y(), 0.0);
+      // OpenGL clamps vertex colours to 1: paper under more light than makes white read full
+      // scale saturates, as the sensor would.
+      const Eigen::Vector3d c = Shade(Eigen::Vector3d::Constant(albedo), p, normal);
+      for (double v : {p.x(), p.y(), p.z(), c.x(), c.y(), c.z()}) {
+        out->push_back(static_cast<float>(v));
+      }
+    };
+    auto quad = [&](double albedo_ab, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    double albedo_cd, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+      add(&mesh->quads, albedo_ab, a);
+      add(&mesh->quads, albedo_ab, b);
+      add(&mesh->quads, albedo_cd, c);
+      add(&mesh->quads, albedo_cd, d);
+    };
+    // The black square with a ramp from ink to paper one pixel wide across each edge, centred
+    // on it, and the quiet zone around: the ramp gives each sample the share of ink a pixel
+    // around it would hold, which the detector's subpixel edges read (without it, 2x2 samples
+    // place a straight edge to the nearest half pixel: up to 0.25 px off).
+    const double h = marker.side_m / 2, q = h + marker.quiet_zone_m;
+    const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    Eigen::Vector2d n[4];  // outward normal of edge k, from corner k to k + 1
+    double w[4];
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d t = (corner[(k + 1) % 4] - corner[k]) / 2;
+      n[k] = Eigen::Vector2d(t.y(), -t.x());
+      w[k] = ramp(t, n[k], h);
+    }
+    Eigen::Vector2d inner[4], outer[4];
+    for (int k = 0; k < 4; ++k) {
+      const int j = (k + 3) % 4;  // the edge ending at corner k
+      inner[k] = Offset(h * corner[k], n[j], -w[j] / 2, n[k], -w[k] / 2);
+      outer[k] = Offset(h * corner[k], n[j], w[j] / 2, n[k], w[k] / 2);
+    }
+    for (int k = 0; k < 4; ++k) {
+      const int l = (k + 1) % 4;
+      quad(kPaperAlbedo, q * corner[k], q * corner[l], kPaperAlbedo, outer[l], outer[k]);
+      quad(kPaperAlbedo, outer[k], outer[l], kInkAlbedo, inner[l], inner[k]);
+    }
+    quad(kInkAlbedo, inner[0], inner[1], kInkAlbedo, inner[2], inner[3]);
+
+    // The white triangle over the square, its edges ramped the same way (at most its inradius,
+    // so that the shrunk triangle stays a triangle).
+    const markers::ModelPoints& model = markers::MarkerModelPoints(marker.id);
+    Eigen::Vector2d v[3];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d m =
+          k < 2 ? model[2 + k] : Eigen::Vector2d(markers::kModelSide / 2, markers::kModelSide / 2);
+      v[k] = markers::ModelToMarkerFrame(m, marker.side_m).head<2>();
+    }
+    const double area = Cross(v[1] - v[0], v[2] - v[0]) / 2;
+    const double inradius =
+        std::abs(area) * 2 / ((v[1] - v[0]).norm() + (v[2] - v[1]).norm() + (v[0] - v[2]).norm());
+    Eigen::Vector2d tn[3];
+    double tw[3];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d t = (v[(k + 1) % 3] - v[k]).normalized();
+      tn[k] = area > 0 ? Eigen::Vector2d(t.y(), -t.x()) : Eigen::Vector2d(-t.y(), t.x());
+      tw[k] = ramp(t, tn[k], inradius);
+    }
+    Eigen::Vector2d tin[3], tout[3];
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 2) % 3;
+      tin[k] = Offset(v[k], tn[j], -tw[j] / 2, tn[k], -tw[k] / 2);
+      tout[k] = Offset(v[k], tn[j], tw[j] / 2, tn[k], tw[k] / 2);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int l = (k + 1) % 3;
+      add(&mesh->triangles, kInkAlbedo, tout[k]);
+      add(&mesh->triangles, kInkAlbedo, tout[l]);
+      add(&mesh->triangles, kPaperAlbedo, tin[l]);
+      add(&mesh->triangles, kInkAlbedo, tout[k]);
+      add(&mesh->triangles, kPaperAlbedo, tin[l]);
+      add(&mesh->triangles, kPaperAlbedo, tin[k]);
+    }
+    for (const auto& p : tin) add(&mesh->triangles, kPaperAlbedo, p);
   }
-  glEnd();
+}
+
+void GlScene::DrawMarkerMesh(const MarkerMesh& mesh) const {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  // Drawn on its surface's plane: the polygon offset wins the depth test without moving it; the
+  // triangle, over the square, a little more.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  auto draw = [](const std::vector<float>& vertices, GLenum mode, float units) {
+    if (vertices.empty()) return;
+    glPolygonOffset(-1.0f, units);
+    glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), vertices.data());
+    glColorPointer(3, GL_FLOAT, 6 * sizeof(float), vertices.data() + 3);
+    glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size() / 6));
+  };
+  draw(mesh.quads, GL_QUADS, -4.0f);
+  draw(mesh.triangles, GL_TRIANGLES, -8.0f);
   glDisable(GL_POLYGON_OFFSET_FILL);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glDisable(GL_TEXTURE_2D);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void GlScene::DrawBody(const RenderBody& body) {
@@ -552,7 +612,6 @@ void GlScene::DrawBody(const RenderBody& body) {
     }
   }
   glEnd();
-  DrawMarkers(body.markers, body.T_world_body);
 }
 
 const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
@@ -593,6 +652,14 @@ const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
   const bool exterior_hidden = HidesTheExterior(T_world_camera.translation());
   const cv::Rect whole(0, 0, w, h);
   const std::span<const cv::Rect> drawn = regions.empty() ? std::span(&whole, 1) : regions;
+  // The markers' ramps depend on the view: made for this one, the world's and the bodies'.
+  marker_mesh_.quads.clear();
+  marker_mesh_.triangles.clear();
+  AppendMarkers(world_.markers, Eigen::Isometry3d::Identity(), T_world_camera, pinhole,
+                &marker_mesh_);
+  for (const RenderBody& body : bodies) {
+    AppendMarkers(body.markers, body.T_world_body, T_world_camera, pinhole, &marker_mesh_);
+  }
   if (filtering == Filtering::kNearestMipmap) glBindSampler(0, nearest_mipmap_sampler_);
   // The scissor keeps llvmpipe from shading (and clearing) anything outside the rectangle.
   glEnable(GL_SCISSOR_TEST);
@@ -601,6 +668,7 @@ const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
     glScissor(region.x, region.y, region.width, region.height);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);  // see BuildStaticScene
+    DrawMarkerMesh(marker_mesh_);
     glCallList(static_list_);
     glDepthFunc(GL_LEQUAL);
     for (const RenderBody& body : bodies) DrawBody(body);

@@ -1,15 +1,14 @@
 // The world as OpenGL geometry in one OSMesa context: static surfaces (floor, walls, boxes) with
 // their pattern and light baked into mipmapped textures (when first in view), compiled once into
-// a display list; markers as textured quads lit at their corners; moving bodies drawn each frame.
+// a display list; markers as flat polygons of paper and ink lit at their vertices; moving bodies
+// drawn each frame.
 // Draws pinhole views only: camera_warp.h adds the lens.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cstdint>
-#include <map>
 #include <opencv2/core.hpp>
 #include <span>
-#include <tuple>
 #include <vector>
 
 #include "core/camera/camera_model.h"
@@ -30,8 +29,8 @@ class GlScene {
   // footprint, blended. kNearestMipmap: from the nearest level alone, bilinearly, which llvmpipe
   // draws a tenth faster; seams show where the level changes, at most a few grey levels on
   // surfaces seen far and at grazing angles (0.03 grey levels on average over render_bench's
-  // views, 13 at most). For views whose markers are drawn again at 2x2, where the marker
-  // textures' filtering (the detector's business) does not show.
+  // views, 13 at most). For views whose marker regions are drawn again at 2x2 (the markers
+  // themselves are untextured polygons).
   enum class Filtering { kTrilinear, kNearestMipmap };
 
   // The view through `pinhole` (its distortion is ignored), grey (CV_8UC1) or BGR (CV_8UC3) as
@@ -79,9 +78,18 @@ class GlScene {
   unsigned AddPatch(const Patch& patch);   // a texture name, baked when first in view
   void BakeVisiblePatches(const Eigen::Isometry3d& T_world_camera,
                           const camera::CameraModel& pinhole);
-  unsigned MarkerTexture(const PlacedMarker& marker);
-  // One textured quad per marker, grouped by texture (markers of one ID share theirs).
-  void DrawMarkers(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame);
+  // Markers as printed (core/markers/marker_model.h), as polygons lit at their vertices: x, y,
+  // z, r, g, b per vertex, quads (the quiet zone, the black square) and triangles (the white
+  // triangle, drawn over the square).
+  struct MarkerMesh {
+    std::vector<float> quads, triangles;
+  };
+  // Appends the markers facing the camera, those of `markers` in the frame T_world_frame, with
+  // their edges ramped for this view.
+  void AppendMarkers(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame,
+                     const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
+                     MarkerMesh* mesh) const;
+  void DrawMarkerMesh(const MarkerMesh& mesh) const;
   void DrawBody(const RenderBody& body);
   void BuildStaticScene();
   // Whether the arena hides its exterior list from a camera at `camera` (world frame).
@@ -97,12 +105,11 @@ class GlScene {
   void* context_ = nullptr;            // OSMesaContext
   std::vector<unsigned char> window_;  // OSMesa's buffer: a few pixels, never drawn to
   std::vector<Target> targets_;
-  float max_anisotropy_ = 1.0f;
   unsigned nearest_mipmap_sampler_ = 0;
   std::vector<unsigned> textures_;
   std::vector<UnbakedPatch> unbaked_;
-  std::map<std::tuple<int, int, int>, unsigned> marker_textures_;  // (id, square, quiet) texels
-  unsigned static_list_ = 0;    // floor, inner faces of the walls, boxes, markers
+  MarkerMesh marker_mesh_;      // the current view's
+  unsigned static_list_ = 0;    // floor, inner faces of the walls, boxes
   unsigned exterior_list_ = 0;  // wall tops and outer sides, the floor beyond the walls
 };
 

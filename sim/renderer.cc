@@ -30,10 +30,6 @@ bool RendererOptions::IsValid(std::string* error) const {
   if (blur_sigma_px < 0.0) return fail("blur_sigma_px must be >= 0");
   if (vignetting < 0.0 || vignetting > 1.0) return fail("vignetting must be from 0 to 1");
   if (texel_m < 0.0005 || texel_m > 0.05) return fail("texel_m must be from 0.0005 to 0.05");
-  if (marker_texels < 16 || marker_texels > 2048) return fail("marker_texels must be 16 to 2048");
-  if (marker_anisotropy < 1 || marker_anisotropy > 16) {
-    return fail("marker_anisotropy must be 1 to 16");
-  }
   return true;
 }
 

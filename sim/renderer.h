@@ -1,8 +1,8 @@
 // Photographs of a simulated world, as the robot's (or any calibrated) camera would take them:
 // OSMesa renders the scene offscreen through a pinhole built exactly from the camera's K, the
 // lens distortion is applied by resampling, then the sensor's effects (blur, vignetting, noise).
-// The markers are drawn from core/markers' bitmaps, so the detector reads what the marker model
-// says. The same inputs and generator state give the same pixels (llvmpipe is deterministic).
+// The markers are drawn from core/markers' model points, so the detector reads what the marker
+// model says. The same inputs and generator state give the same pixels (llvmpipe is deterministic).
 //
 // One OSMesa context per Renderer; use a Renderer from one thread only.
 #pragma once
@@ -22,11 +22,11 @@ namespace otslam::sim {
 
 struct RendererOptions {
   // Anti-aliasing: supersampling draws the scene at this multiple of the image size along each
-  // axis (1..4) and area-averages it, which filters the markers' textures as well as the
-  // geometric edges; OpenGL multisampling (1 = off, 4 samples per pixel) smooths the geometric
-  // edges only (walls, boxes, the markers' outer border), the markers' black squares being
-  // texture edges. At one sample a frontal marker off to one side reads 2.5 degrees turned
-  // (RendererTest.DetectedFacingOfAFrontalMarkerOffCentreIsTrue); at 2x2 it reads true.
+  // axis (1..4) and area-averages it, which filters the textures as well as the geometric edges
+  // (walls, boxes, the markers' polygons); OpenGL multisampling (1 = off, 4 samples per pixel)
+  // smooths the geometric edges only. At one sample a frontal marker off to one side reads 2.5
+  // degrees turned (RendererTest.DetectedFacingOfAFrontalMarkerOffCentreIsTrue); at 2x2 it reads
+  // true.
   int supersampling = 2;
   // Supersampling only where markers are (sim/marker_regions.h: each marker facing the camera,
   // its quiet zone and a few pixels more; the whole photo when they cover most of it), the rest
@@ -44,11 +44,6 @@ struct RendererOptions {
   bool colour = false;  // BGR (CV_8UC3) instead of 8-bit grey (CV_8UC1, the detector's input)
   // Resolution of the textures baked for floor, walls and boxes (pattern and light), metres.
   double texel_m = 0.002;
-  // The markers' black square in their textures, texels (mipmapped; 512 stays sharp at 10 cm).
-  int marker_texels = 512;
-  // Anisotropic filtering of the marker textures, samples (1 = off: trilinear mipmapping only).
-  // Sharper markers at grazing angles; llvmpipe then spends about 2 ms more per 640x480 photo.
-  int marker_anisotropy = 1;
 
   bool IsValid(std::string* error) const;
 };
