@@ -24,11 +24,12 @@ lateral_adjust: {clearance_m: 0.10, robot_half_width_m: 0.08, turn_s: 0.3, advan
 # left while turning 90 degrees. Before turning, the camera pans 90 degrees left to photograph
 # what the robot will face (section 3.7.6), so the next photo can be chained to it (85 degrees
 # with the servo's end margin below). Ours: look_repeats, the camera pans ahead and back to
-# the look 3 times more, a photo each time: no marker is in both the photo ahead and the look
+# the look 2 times more, a photo each time: no marker is in both the photo ahead and the look
 # (in the thesis arena the nearest two on either side of the corner are 53-67 degrees apart
 # seen from the stop, the photo 56 degrees wide), so the walls on either side are tied only by
 # the pan between the two photos, which a servo misses by its own error at each move (an SG90:
-# about a degree); 4 of each, tied to each other by the markers they share, average it.
+# about a degree); 3 of each, tied to each other by the markers they share, average it
+# (servo-jitter, seeds 1-10: 9 of 10 with 2 or 3 repeats, 7 with 1; docs/reliability.md).
 evasion:
   distance_m: 0.35
   arc_s: 0.5
@@ -37,7 +38,7 @@ evasion:
   left_m: 0.17071
   turn_deg: 90
   look_pan_deg: 90
-  look_repeats: 3
+  look_repeats: 2
 
 # Camera pan to verify (section 3.7.6): a marker seen for the first time is photographed again
 # with the camera panned toward it, so the map can confirm it (seen twice, section 3.8).
@@ -48,8 +49,10 @@ verify: {max_per_stop: 2}
 # advance or an evasion once the robot has driven every_m since the last one (or evaded since);
 # its new markers are verified as above. Looking ahead only, the markers in the middle of the
 # long walls were seen from afar at a slant or not at all (thesis-test2: 9 markers on 6 of 20
-# seeds).
-side_look: {pan_deg: -60, every_m: 0.2}
+# seeds). A side look that shows no marker is not taken again (retake_empty: false; photo's
+# retake_empty below): it most often shows a bare wall (thesis-test1 seed 19: 7 of 17), and
+# the retake found no marker on any of them.
+side_look: {pan_deg: -60, every_m: 0.2, retake_empty: false}
 
 # Ours: the camera is panned no nearer than this to the servo's end stops (the K0073: +-90
 # degrees); a servo sent to its stop ends only short of it, a one-sided error that the joint

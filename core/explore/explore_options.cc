@@ -117,9 +117,10 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.verify_new_in_verifying = f->BoolOr("new_in_verifying", o.verify_new_in_verifying);
   }
   if (auto f = config.Optional("side_look")) {
-    f->ExpectOnlyKeys({"pan_deg", "every_m"});
+    f->ExpectOnlyKeys({"pan_deg", "every_m", "retake_empty"});
     if (auto pan = f->Optional("pan_deg")) o.side_look_pan_rad = pan->Number(-90, 90) * kDeg;
     o.side_look_every_m = f->NonNegativeNumberOr("every_m", o.side_look_every_m);
+    o.side_look_retake_empty = f->BoolOr("retake_empty", o.side_look_retake_empty);
   }
   if (auto f = config.Optional("servo")) {
     f->ExpectOnlyKeys({"end_margin_deg"});

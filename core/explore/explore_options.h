@@ -82,6 +82,10 @@ struct ExploreOptions {
   double side_look_pan_rad = 0.0;
   // ... once the robot has driven this far since the last side look (or evaded since).
   double side_look_every_m = 0.2;
+  // ... and a side look that shows no marker is taken once more when this and
+  // `retake_empty_photos` say so. A side look most often shows a bare wall (thesis-test1, seed
+  // 19: 7 of 17), and taking it again finds no marker there.
+  bool side_look_retake_empty = true;
 
   // Ours, not the thesis's: after a motion the robot coasts for about a quarter of a second
   // (simulated K0073), so it waits this long before it photographs or measures. A photo taken

@@ -36,13 +36,14 @@ TEST(ExploreOptions, DefaultsAreTheThesisValues) {
   EXPECT_EQ(o.side_look_pan_rad, 0.0);                  // ours, off unless a config turns it on
   EXPECT_EQ(o.evasion_look_repeats, 0);                 // ours, off unless a config turns it on
   EXPECT_EQ(o.pan_end_margin_rad, 0.0);                 // ours, off unless a config turns it on
+  EXPECT_TRUE(o.side_look_retake_empty);                // an empty side look retaken as any photo
 }
 
 TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   const ExploreOptions o = LoadExploreOptions(
       io::YamlField::LoadString("orientation_adjust: {deadband_deg: 4, measure_max_range_m: 2}\n"
                                 "evasion: {distance_m: 0.4, look_pan_deg: 0, look_repeats: 2}\n"
-                                "side_look: {pan_deg: -60}\n"
+                                "side_look: {pan_deg: -60, retake_empty: false}\n"
                                 "servo: {end_margin_deg: 5}\n"
                                 "advance: {table_m: [[0.2, 0.1], [0.4, 0.2]]}\n"
                                 "end: {loop_evasions: 5, "
@@ -60,6 +61,7 @@ TEST(ExploreOptions, FileOverridesOnlyWhatItNames) {
   EXPECT_NEAR(o.pan_end_margin_rad, 5.0 * M_PI / 180.0, 1e-15);
   EXPECT_NEAR(o.side_look_pan_rad, -60.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(o.side_look_every_m, ExploreOptions().side_look_every_m);
+  EXPECT_FALSE(o.side_look_retake_empty);
   ASSERT_EQ(o.advance_table.rows.size(), 2u);
   EXPECT_EQ(o.advance_table.rows[1].amount, 0.2);
   EXPECT_EQ(o.loop_evasions, 5);

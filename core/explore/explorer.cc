@@ -195,7 +195,7 @@ bool Explorer::CheckRobot(Facts& facts) {
   return true;
 }
 
-bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
+bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo, bool retake_empty) {
   // The photo before this one is done with, whichever way its states went: the map gets the
   // photos in order.
   if (photos_ > 0 && !photo_emitted_) Emit(photo_);
@@ -214,8 +214,8 @@ bool Explorer::Capture(State state, double pan_rad, PhotoRecord& photo) {
     blurred = shot.ok() ? Blurred(shot->image, detections) : std::vector<bool>();
     const bool any_blurred = std::find(blurred.begin(), blurred.end(), true) != blurred.end();
     // A smear can hide every marker: a photo that shows none is taken once more.
-    const bool empty =
-        shot.ok() && !black && detections.empty() && options_.retake_empty_photos && first;
+    const bool empty = shot.ok() && !black && detections.empty() && options_.retake_empty_photos &&
+                       retake_empty && first;
     if (!(late || black || any_blurred || empty)) break;
     if (!empty && retakes++ == options_.photo_retakes) break;
     LOG_WARNING("explore: " << StateName(state) << ": photo " << next_photo_number_ << " "
@@ -656,7 +656,9 @@ bool Explorer::SideLook(const PhotoRecord& photo) {
   side_look_evasions_ = evasions_;
   if (!PanTo(options_.side_look_pan_rad, "C_h (camera pan to the side)")) return false;
   PhotoRecord look;
-  if (!Capture(State::kH, robot_.pan().Angle(), look)) return false;
+  if (!Capture(State::kH, robot_.pan().Angle(), look, options_.side_look_retake_empty)) {
+    return false;
+  }
   Localise(look);
   return Verify(look, Emit(look)) && PanTo(photo.pan_rad, "C_h (camera pan back)");
 }

@@ -114,7 +114,8 @@ class Explorer {
   bool Advance();
   bool Evade();
 
-  bool Capture(State state, double pan_rad, PhotoRecord& photo);
+  // `retake_empty`: a photo that shows no marker is taken once more, if the options say so.
+  bool Capture(State state, double pan_rad, PhotoRecord& photo, bool retake_empty = true);
   // Which detections' squares have edges wider than ExploreOptions::blur_max_edge_px.
   std::vector<bool> Blurred(const cv::Mat& image,
                             const std::vector<markers::MarkerDetection>& detections) const;
