@@ -25,8 +25,8 @@ class SensorEffects {
   int channels_;
   double blur_sigma_px_;
   cv::Mat gain_;  // CV_32F, one per sample (pixel and channel): 1 at the centre, less outward
-  // N(0, noise_sigma^2) samples, four frames' worth (of this image's channels); shared by the
-  // renderers of a process (4.9 MB and 30 ms to make for a 640x480 grey image).
+  // N(0, noise_sigma^2) samples, four BGR frames' worth; shared by the renderers of a process
+  // (15 MB and a tenth of a second to make for 640x480).
   std::shared_ptr<const std::vector<float>> noise_;
 };
 
