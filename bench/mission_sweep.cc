@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
       const std::vector<double> error = Field(reports, method, "marker_error_rms_m", 100);
       std::vector<double> extent_x, extent_y;
       for (const nlohmann::json& r : reports) {
+        if (!r[method]["extent_m"].is_array()) continue;  // a run that stopped before a map
         extent_x.push_back(r[method]["extent_m"][0].get<double>() * 100);
         extent_y.push_back(r[method]["extent_m"][1].get<double>() * 100);
       }
