@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,8 @@ using ::testing::HasSubstr;
 
 // A scenario file in a temporary folder, pointing at the repository's world and robot.
 std::filesystem::path WriteScenario(const std::string& name, const std::string& sim_section) {
-  const auto dir = std::filesystem::temp_directory_path() / "otslam_sim_config_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("otslam_sim_config_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / name;
   std::ofstream(file) << "mission: {whatever: the mission reads this}\nsim:\n" << sim_section;

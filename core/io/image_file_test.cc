@@ -1,6 +1,7 @@
 #include "core/io/image_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 fs::path TempDir() {
   const fs::path dir =
       fs::temp_directory_path() /
-      ("otslam_image_file_" +
+      ("otslam_image_file_" + std::to_string(getpid()) + "_" +
        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -41,8 +42,8 @@ std::string FileText(const std::filesystem::path& file) {
 
 TEST(MapFile, SaverWritesWhatSaveMapWritesAfterEveryPhoto) {
   const SyntheticScene scene = MakeScene(SceneOptions{});
-  const std::filesystem::path file =
-      std::filesystem::path(::testing::TempDir()) / "otslam_map_saver.json";
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) /
+                                     ("otslam_map_saver." + std::to_string(getpid()) + ".json");
   MapSaver saver(file);
   MarkerMap map(scene.options.map);
   saver.Save(map);
@@ -97,8 +98,8 @@ TEST(MapFile, ResumedMapEndsAsTheUninterruptedOne) {
   const SyntheticScene scene = MakeScene(SceneOptions{});
   const MarkerMap whole = BuildMap(scene);
 
-  const std::filesystem::path file =
-      std::filesystem::path(::testing::TempDir()) / "otslam_map_resume.json";
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) /
+                                     ("otslam_map_resume." + std::to_string(getpid()) + ".json");
   MarkerMap first(scene.options.map);
   first.AddFirstPhoto(scene.photos[0], 0);
   for (int k = 1; k < 20; ++k) first.AddPhoto(scene.photos[k]);

@@ -1,6 +1,7 @@
 #include "core/map/map_picture.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -44,7 +45,8 @@ class MapPicture : public ::testing::Test {
     overlay.true_trajectory = scene.true_robot;
   }
   std::filesystem::path Out(const std::string& name) {
-    return std::filesystem::path(::testing::TempDir()) / ("otslam_" + name);
+    return std::filesystem::path(::testing::TempDir()) /
+           ("otslam_" + std::to_string(getpid()) + "_" + name);
   }
   SyntheticScene scene;
   PictureOverlay overlay;

@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
@@ -11,7 +12,8 @@ namespace {
 using ::testing::HasSubstr;
 
 std::filesystem::path Write(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "otslam_scenario";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("otslam_scenario_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;

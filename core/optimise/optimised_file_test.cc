@@ -1,6 +1,7 @@
 #include "core/optimise/optimised_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
@@ -14,8 +15,8 @@ TEST(OptimisedFile, HoldsTheResultAndReadsBack) {
   const map::SyntheticScene scene = map::MakeScene(map::SceneOptions{});
   const map::MarkerMap built = map::BuildMap(scene);
   const OptimisedMap result = OptimiseJoint(built, scene.options.camera);
-  const std::filesystem::path file =
-      std::filesystem::path(::testing::TempDir()) / "otslam_map_joint.json";
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) /
+                                     ("otslam_map_joint." + std::to_string(getpid()) + ".json");
   SaveOptimisedMap(file, result, built);
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in);
