@@ -149,11 +149,13 @@ void SkidSteer::SetScrape(double left_n, double right_n) {
   scrape_n_ = {left_n, right_n};
 }
 
+bool SkidSteer::Released() const {
+  return duty_[0] == 0.0 && duty_[1] == 0.0 && side_speed_mps_[0] == 0.0 &&
+         side_speed_mps_[1] == 0.0;
+}
+
 bool SkidSteer::AtRest() const {
-  if (duty_[0] != 0.0 || duty_[1] != 0.0 || side_speed_mps_[0] != 0.0 ||
-      side_speed_mps_[1] != 0.0) {
-    return false;
-  }
+  if (!Released()) return false;
   const b2Vec2 v = chassis_->GetLinearVelocity();
   if (v.x != 0.0f || v.y != 0.0f || chassis_->GetAngularVelocity() != 0.0f) return false;
   for (const b2ContactEdge* edge = chassis_->GetContactList(); edge != nullptr; edge = edge->next) {
@@ -234,9 +236,7 @@ void SkidSteer::Step(double motor_factor) {
   // Stiction: under the regularised friction a released robot with its wheels held creeps on
   // (a time constant of about 0.1 s) without ever stopping; below these speeds it stands, and
   // the steps it stands for are skipped (half of a thesis run's steps: photos, servo, waits).
-  if (duty_[0] == 0.0 && duty_[1] == 0.0 && side_speed_mps_[0] == 0.0 &&
-      side_speed_mps_[1] == 0.0 && std::hypot(vx, vy) < kRestSpeedMps &&
-      std::abs(w) < kRestYawRateRadps) {
+  if (Released() && std::hypot(vx, vy) < kRestSpeedMps && std::abs(w) < kRestYawRateRadps) {
     vx = vy = w = 0.0;
   }
 

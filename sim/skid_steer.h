@@ -66,7 +66,9 @@ class SkidSteer {
   class ContactListener;
   void AddStaticBox(b2Body* body, const Eigen::Vector2d& centre, double half_x, double half_y,
                     double angle, std::string name);
-  // Nothing moves, nothing drives and nothing touches: a step would change nothing.
+  // No motor drives and the gear friction holds both sides' wheels.
+  bool Released() const;
+  // Released, the chassis still and touching nothing: a step would change nothing.
   bool AtRest() const;
   // How many friction sub-steps a physics step needs for the explicit friction to stay stable.
   int FrictionSubsteps() const;

@@ -282,7 +282,6 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     const std::vector<std::array<int, 2>> more =
         MergeCoincidentNodes(map, marker, options, linked, views);
     merged.insert(merged.end(), more.begin(), more.end());
-    if (!more.empty()) sigmas.clear();
     return !more.empty();
   };
   for (;;) {
