@@ -72,12 +72,11 @@ nlohmann::json Json(const fs::path& file) {
   return nlohmann::json::parse(in);
 }
 
-// The map without what may differ: solver time and the marker sigmas' last bits.
+// The map without what may differ: the solver's time. The marker sigmas must be the same bits
+// (Ceres orders the covariance's blocks by address: the joint BA keeps them in one buffer).
 nlohmann::json Comparable(nlohmann::json j) {
   if (j.is_object()) {
-    for (const char* key :
-         {"seconds", "sigma_xy_m", "max_sigma_thesis_x_m", "max_sigma_thesis_z_m"})
-      j.erase(key);
+    j.erase("seconds");
     for (auto& [key, value] : j.items()) value = Comparable(value);
   } else if (j.is_array()) {
     for (auto& value : j) value = Comparable(value);

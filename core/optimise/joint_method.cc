@@ -1,6 +1,7 @@
 // The joint bundle adjustment: robot planar poses and marker poses together, origin fixed.
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -56,20 +57,46 @@ ceres::LossFunction* MakeLoss(const JointOptions& o) {
   return nullptr;
 }
 
+// Every parameter block of the problem in one buffer, in a fixed order: the stops' planar poses
+// (x, y, yaw), the photos' pan errors, the nodes' marker poses (ToPoseBlock). Ceres's covariance
+// orders the blocks by their addresses; in three vectors of their own that order followed the
+// heap's layout, which moves from run to run, and so did the covariance's last bits (which decide
+// whether the odometry prior is used).
+class ParameterBlocks {
+ public:
+  ParameterBlocks(int n_stops, int n_photos, int n_nodes)
+      : n_stops_(n_stops), n_photos_(n_photos), values_(3 * n_stops + n_photos + 6 * n_nodes) {}
+  int stops() const { return n_stops_; }
+  double* robot(int stop) { return &values_[RobotAt(stop)]; }
+  const double* robot(int stop) const { return &values_[RobotAt(stop)]; }
+  double* pan_error(int photo) { return &values_[PanErrorAt(photo)]; }
+  double pan_error_rad(int photo) const { return values_[PanErrorAt(photo)]; }
+  double* marker(int node) { return &values_[MarkerAt(node)]; }
+  const double* marker(int node) const { return &values_[MarkerAt(node)]; }
+
+ private:
+  size_t RobotAt(int stop) const { return 3 * static_cast<size_t>(stop); }
+  size_t PanErrorAt(int photo) const { return 3 * static_cast<size_t>(n_stops_) + photo; }
+  size_t MarkerAt(int node) const {
+    return 3 * static_cast<size_t>(n_stops_) + n_photos_ + 6 * static_cast<size_t>(node);
+  }
+  int n_stops_, n_photos_;
+  std::vector<double> values_;
+};
+
 // One sigma of each placed marker's floor position (by index into `placed`, the origin first and
 // zero) from the covariance at the solution, scaled by the residuals' variance (Ceres assumes
 // unit-variance residuals). NaN when the covariance cannot be computed (a marker the data leaves
 // free in some direction).
 std::vector<Eigen::Vector2d> FloorSigmas(ceres::Problem& problem,
                                          const ceres::Solver::Summary& solved,
-                                         std::vector<std::array<double, 6>>& blocks,
-                                         const std::vector<int>& placed) {
+                                         ParameterBlocks& blocks, const std::vector<int>& placed) {
   ceres::Covariance::Options options;
   options.num_threads = 1;
   ceres::Covariance covariance(options);
   std::vector<std::pair<const double*, const double*>> pairs;
   for (size_t i = 1; i < placed.size(); ++i) {
-    pairs.emplace_back(blocks[placed[i]].data(), blocks[placed[i]].data());
+    pairs.emplace_back(blocks.marker(placed[i]), blocks.marker(placed[i]));
   }
   const int dof = solved.num_residuals_reduced - solved.num_effective_parameters_reduced;
   const double variance = dof > 0 ? 2.0 * solved.final_cost / dof : 1.0;
@@ -78,7 +105,7 @@ std::vector<Eigen::Vector2d> FloorSigmas(ceres::Problem& problem,
   for (size_t i = 1; i < placed.size(); ++i) {
     double c[36];
     if (!ok ||
-        !covariance.GetCovarianceBlock(blocks[placed[i]].data(), blocks[placed[i]].data(), c)) {
+        !covariance.GetCovarianceBlock(blocks.marker(placed[i]), blocks.marker(placed[i]), c)) {
       sigmas[i].setConstant(std::nan(""));
       continue;
     }
@@ -136,12 +163,12 @@ Eigen::Isometry3d StartingPose(const map::MarkerNode& node) {
 
 // One OdometryPrior between each pair of consecutive stops in the problem. Stops without views
 // between them widen the deviation as a random walk would (by the root of the steps).
-void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3>>& robot,
+void AddOdometryPriors(ceres::Problem& problem, ParameterBlocks& blocks,
                        const std::vector<std::array<double, 3>>& initial_robot,
                        const JointOptions& options, double pixel_sd_px, ceres::LossFunction* loss) {
   int previous = -1;
-  for (int s = 0; s < static_cast<int>(robot.size()); ++s) {
-    if (!problem.HasParameterBlock(robot[s].data())) continue;
+  for (int s = 0; s < blocks.stops(); ++s) {
+    if (!problem.HasParameterBlock(blocks.robot(s))) continue;
     if (previous >= 0) {
       const std::array<double, 3>& a = initial_robot[previous];
       const std::array<double, 3>& b = initial_robot[s];
@@ -154,7 +181,7 @@ void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3
           new ceres::AutoDiffCostFunction<OdometryPrior, 3, 3, 3>(
               new OdometryPrior{measured, options.odometry_sd_m * steps / pixel_sd_px,
                                 options.odometry_sd_rad * steps / pixel_sd_px}),
-          loss, robot[previous].data(), robot[s].data());
+          loss, blocks.robot(previous), blocks.robot(s));
     }
     previous = s;
   }
@@ -163,9 +190,11 @@ void AddOdometryPriors(ceres::Problem& problem, std::vector<std::array<double, 3
 // Finds the nodes the solution shows to be one marker mapped twice (merge_within_sides)
 // and moves each later node's views onto the earlier one. Returns the {kept, merged} node
 // indices; the merged nodes are no longer linked.
-std::vector<std::array<int, 2>> MergeCoincidentNodes(
-    const map::MarkerMap& map, const std::vector<std::array<double, 6>>& marker,
-    const JointOptions& options, std::vector<bool>& linked, std::vector<View>& views) {
+std::vector<std::array<int, 2>> MergeCoincidentNodes(const map::MarkerMap& map,
+                                                     const ParameterBlocks& blocks,
+                                                     const JointOptions& options,
+                                                     std::vector<bool>& linked,
+                                                     std::vector<View>& views) {
   std::vector<std::array<int, 2>> merged;
   const double within_m = options.merge_within_sides * map.options().marker_side_m;
   if (within_m <= 0.0) return merged;
@@ -173,10 +202,10 @@ std::vector<std::array<int, 2>> MergeCoincidentNodes(
   std::vector<int> into(n_nodes, -1);
   for (int b = 1; b < n_nodes; ++b) {
     if (!linked[b]) continue;
-    const Eigen::Isometry3d pose_b = FromPoseBlock(marker[b].data());
+    const Eigen::Isometry3d pose_b = FromPoseBlock(blocks.marker(b));
     for (int a = 0; a < b; ++a) {
       if (!linked[a] || map.Nodes()[a].id != map.Nodes()[b].id) continue;
-      const Eigen::Isometry3d pose_a = FromPoseBlock(marker[a].data());
+      const Eigen::Isometry3d pose_a = FromPoseBlock(blocks.marker(a));
       const double apart = (pose_a.translation() - pose_b.translation()).head<2>().norm();
       const double turned = std::abs(
           geometry::WrapAngle(map::MarkerFacingYaw(pose_a) - map::MarkerFacingYaw(pose_b)));
@@ -235,21 +264,24 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     int& best = start_photo[stop_of_photo[p]];
     if (best < 0 || views_of_photo[p] > views_of_photo[best]) best = p;
   }
-  std::vector<std::array<double, 3>> robot(n_stops);
+  ParameterBlocks blocks(n_stops, n_photos, n_nodes);
+  std::vector<std::array<double, 3>> initial_robot(n_stops);
   for (int s = 0; s < n_stops; ++s) {
     const geometry::Pose2& r = map.Photos()[start_photo[s]].robot;
-    robot[s] = {r.x, r.y, r.yaw};
+    initial_robot[s] = {r.x, r.y, r.yaw};
+    std::copy(initial_robot[s].begin(), initial_robot[s].end(), blocks.robot(s));
   }
-  const std::vector<std::array<double, 3>> initial_robot = robot;
-  std::vector<std::array<double, 6>> marker(n_nodes);
-  for (int n = 0; n < n_nodes; ++n) marker[n] = ToPoseBlock(StartingPose(map.Nodes()[n]));
+  for (int n = 0; n < n_nodes; ++n) {
+    const std::array<double, 6> pose = ToPoseBlock(StartingPose(map.Nodes()[n]));
+    std::copy(pose.begin(), pose.end(), blocks.marker(n));
+  }
 
-  std::vector<double> pan_error(n_photos, 0.0);
   auto camera_from_marker = [&](const View& v) {
-    const std::array<double, 3>& r = robot[stop_of_photo[v.photo]];
-    const Eigen::Isometry3d T_map_camera = localise::CameraPose(
-        {r[0], r[1], r[2]}, mo.mount, map.Photos()[v.photo].pan_rad + pan_error[v.photo]);
-    return T_map_camera.inverse() * FromPoseBlock(marker[v.node].data());
+    const double* r = blocks.robot(stop_of_photo[v.photo]);
+    const Eigen::Isometry3d T_map_camera =
+        localise::CameraPose({r[0], r[1], r[2]}, mo.mount,
+                             map.Photos()[v.photo].pan_rad + blocks.pan_error_rad(v.photo));
+    return T_map_camera.inverse() * FromPoseBlock(blocks.marker(v.node));
   };
   const double rms_initial_px = ReprojectionRms(views, camera, points, camera_from_marker);
 
@@ -280,7 +312,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   // A solution the loop would accept: does it show a marker mapped twice? Then again, merged.
   auto merges_more = [&] {
     const std::vector<std::array<int, 2>> more =
-        MergeCoincidentNodes(map, marker, options, linked, views);
+        MergeCoincidentNodes(map, blocks, options, linked, views);
     merged.insert(merged.end(), more.begin(), more.end());
     return !more.empty();
   };
@@ -295,17 +327,17 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
                                           6>(
               new JointReprojection{camera, T_camera_base.linear(), T_camera_base.translation(),
                                     pan_axis, points[v.node], v.observation->points}),
-          loss.get(), robot[stop_of_photo[v.photo]].data(), &pan_error[v.photo],
-          marker[v.node].data());
+          loss.get(), blocks.robot(stop_of_photo[v.photo]), blocks.pan_error(v.photo),
+          blocks.marker(v.node));
     }
     for (int p = 0; p < n_photos; ++p) {
-      if (!problem->HasParameterBlock(&pan_error[p])) continue;
+      if (!problem->HasParameterBlock(blocks.pan_error(p))) continue;
       if (options.pan_sd_rad > 0.0) {
         problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PanErrorPrior, 1, 1>(
                                       new PanErrorPrior{options.pan_sd_rad}),
-                                  nullptr, &pan_error[p]);
+                                  nullptr, blocks.pan_error(p));
       } else {
-        problem->SetParameterBlockConstant(&pan_error[p]);
+        problem->SetParameterBlockConstant(blocks.pan_error(p));
       }
     }
     const bool with_odometry = use_odometry && pixel_sd_px > 0.0;
@@ -313,13 +345,13 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
       // Beyond one deviation linear: a stop the robot relocalised at (its estimate jumped) pulls
       // no harder than one a deviation off.
       odometry_loss = std::make_unique<ceres::HuberLoss>(pixel_sd_px);
-      AddOdometryPriors(*problem, robot, initial_robot, options, pixel_sd_px, odometry_loss.get());
+      AddOdometryPriors(*problem, blocks, initial_robot, options, pixel_sd_px, odometry_loss.get());
     }
     // The gauge: planar robot poses leave M free to slide and turn on the floor, so the origin
     // marker's floor position and rotation are held (they define M). Its height is not a gauge
     // freedom: the robots stand on the floor, and the first sighting's height (from one noisy
     // pose) would otherwise bend every later view of the origin.
-    problem->SetManifold(marker[0].data(), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
+    problem->SetManifold(blocks.marker(0), new ceres::SubsetManifold(6, {0, 1, 2, 3, 4}));
     ceres::Solve(solver, problem.get(), &solved);
     iterations += solved.num_successful_steps + solved.num_unsuccessful_steps;
     // A view the solution explains this badly is a wrong association (a marker taken for
@@ -341,7 +373,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
       }
       // Do the views alone pin every marker down? Where they do, the robot's estimate of its
       // motion (a few centimetres off per stop) would only blur them.
-      sigmas = FloorSigmas(*problem, solved, marker, PlacedNodes(linked));
+      sigmas = FloorSigmas(*problem, solved, blocks, PlacedNodes(linked));
       if (LargestSigma(sigmas) <= options.odometry_above_sigma_m) {
         if (merges_more()) continue;
         break;
@@ -376,7 +408,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   for (int n = 0; n < n_nodes; ++n) {
     if (linked[n]) {
       result.markers.push_back({map.Nodes()[n].key, map.Nodes()[n].id,
-                                FromPoseBlock(marker[n].data()), Eigen::Vector2d::Zero()});
+                                FromPoseBlock(blocks.marker(n)), Eigen::Vector2d::Zero()});
     } else if (!merged_away[n]) {
       result.unplaced_keys.push_back(map.Nodes()[n].key);
     }
@@ -385,11 +417,11 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   for (const View& v : views) stop_used[stop_of_photo[v.photo]] = true;
   for (int p = 0; p < n_photos; ++p) {
     if (!stop_used[stop_of_photo[p]]) continue;
-    const std::array<double, 3>& r = robot[stop_of_photo[p]];
+    const double* r = blocks.robot(stop_of_photo[p]);
     result.robot[p] = {r[0], r[1], geometry::WrapAngle(r[2])};
   }
   if (options.compute_uncertainty) {
-    if (sigmas.empty()) sigmas = FloorSigmas(*problem, solved, marker, PlacedNodes(linked));
+    if (sigmas.empty()) sigmas = FloorSigmas(*problem, solved, blocks, PlacedNodes(linked));
     for (size_t i = 0; i < sigmas.size(); ++i) result.markers[i].sigma_xy_m = sigmas[i];
   }
   FinishSigmas(summary, result.markers);
