@@ -1,49 +1,48 @@
 # Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's
 # timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its battery
-# observation, starting from robots/k0073.yaml (1000 evaluations of the means, the chassis yaw
-# inertia among the parameters for the first time). Fields: robots/README.md.
-# Bar with 20 runs per row: 23 of 30 rows.
+# observation, starting from robots/k0073.yaml (1000 evaluations of the means). Fields: robots/README.md.
+# Bar with 30 runs per row: 23 of 30 rows.
 name: UCTRONICS K0073
 chassis:
   length_m: 0.23
   width_m: 0.15
   height_m: 0.12
   mass_kg: 1.1
-  yaw_inertia_kgm2: 0.0189275
+  yaw_inertia_kgm2: 0.0196699
 wheels:
   front_left: [0.065, 0.072]
   rear_left: [-0.065, 0.072]
   front_right: [0.065, -0.072]
   rear_right: [-0.065, -0.072]
 motor:
-  no_load_speed_mps: 1.57308
-  stall_force_n: 4.56265
+  no_load_speed_mps: 1.5765
+  stall_force_n: 4.81642
   reflected_mass_kg: 0.005
-  gear_friction_n: 0.704979
-  release_brake: 0.335361
-  driver_drop_v: 0.464223
+  gear_friction_n: 0.74813
+  release_brake: 0.338088
+  driver_drop_v: 0.43563
   stall_current_a: 1.5
 friction:
   longitudinal: 3
-  lateral: 0.38312
-  slip_smoothing_mps: 0.403375
+  lateral: 0.38913
+  slip_smoothing_mps: 0.38777
 variation:
   turn:
-    duration_sd_s: 0.0149255
-    common_speed_sd: 0.0168149
-    side_speed_sd: 0.0270544
+    duration_sd_s: 0.0149655
+    common_speed_sd: 0.0186969
+    side_speed_sd: 0.0241183
   arc:
-    duration_sd_s: 0.0135863
-    common_speed_sd: 0.0192578
-    side_speed_sd: 0.0143758
+    duration_sd_s: 0.0136289
+    common_speed_sd: 0.0183157
+    side_speed_sd: 0.0152592
   straight:
-    duration_sd_s: 0.0149502
-    common_speed_sd: 0.00736215
-    side_speed_sd: 0.0102968
+    duration_sd_s: 0.0149462
+    common_speed_sd: 0.00739252
+    side_speed_sd: 0.0102929
 battery:
   full_v: 8.4
   empty_v: 6
-  nominal_level: 0.475136
+  nominal_level: 0.474054
   low_level: 0.08
   capacity_ah: 2
   idle_current_a: 0.5

@@ -52,7 +52,7 @@ follow: {advance: variable, constant_advance_s: 0.2, arrive_m: 0.10, estimate_er
 # the fitted model they lie close to the thesis's Table 3.5 (advance) and Table 3.3 (turn), as
 # they should; a real robot would put its own measured tables here.
 tables:
-  advance_m: [[0.1, 0.0267], [0.2, 0.0741], [0.3, 0.1293], [0.4, 0.1832], [0.5, 0.2391],
-              [0.6, 0.2918], [0.8, 0.4030], [1.0, 0.5111]]
-  turn_deg: [[0.1, 6.78], [0.2, 19.11], [0.3, 34.36], [0.4, 50.15], [0.5, 67.11], [0.6, 83.73],
-             [0.8, 119.61], [1.0, 154.94]]
+  advance_m: [[0.1, 0.0269], [0.2, 0.0744], [0.3, 0.1296], [0.4, 0.1834], [0.5, 0.2393],
+              [0.6, 0.2920], [0.8, 0.4030], [1.0, 0.5111]]
+  turn_deg: [[0.1, 6.77], [0.2, 19.09], [0.3, 34.28], [0.4, 50.09], [0.5, 67.02], [0.6, 83.71],
+             [0.8, 119.62], [1.0, 155.05]]

@@ -15,14 +15,18 @@ constexpr int kPositionIterations = 3;
 // as slow.
 constexpr double kRestSpeedMps = 1e-6;
 constexpr double kRestYawRateRadps = 1e-5;
+// A friction sub-step is at most this fraction of the chassis's slip time constant: at 1 ms,
+// two sub-steps, whose turns and runs stay within 0.2 degree and 0.1 cm of a fine integration.
+constexpr double kSubstepOfTau = 0.05;
 
 b2Vec2 ToB2(const Eigen::Vector2d& p) {
   return b2Vec2(static_cast<float>(p.x() * kU), static_cast<float>(p.y() * kU));
 }
 Eigen::Vector2d FromB2(const b2Vec2& p) { return {p.x / kU, p.y / kU}; }
 
-// One explicit step of a side's surface speed under `force`, with Coulomb gear friction that
-// holds a stopped side until the force exceeds it and never reverses it within a step.
+// One step of a side's surface speed under `force`, with Coulomb gear friction that holds a
+// stopped side until the force exceeds it and never reverses it within a step. `step_per_mass`
+// is the step over the side's reflected mass, shortened by the force's damping (below).
 double GearStep(double speed, double force, double friction, double step_per_mass) {
   if (speed == 0.0) {
     if (std::abs(force) <= friction) return 0.0;
@@ -127,17 +131,15 @@ void SkidSteer::AddStaticBox(b2Body* body, const Eigen::Vector2d& centre, double
 }
 
 int SkidSteer::FrictionSubsteps() const {
-  // Near zero slip each friction force acts like a damper of gain mu N / smoothing; the explicit
-  // update is stable when a sub-step is well below the fastest of the resulting time constants.
+  // Near zero slip each friction force acts like a damper of gain mu N / smoothing; the chassis's
+  // explicit update is stable when a sub-step is well below the resulting time constant (the
+  // sides' far faster ones are taken semi-implicitly).
   const double normal = model_.chassis.mass_kg * kGravity / kNumWheels;
   const double mu = std::max(model_.friction.longitudinal, model_.friction.lateral);
   const double gain = mu * normal / model_.friction.slip_smoothing_mps;
   const double body_tau = model_.chassis.mass_kg / kNumWheels / gain;
-  const double wheel_tau = model_.motor.reflected_mass_kg / (2 * gain);
-  const double motor_tau =
-      model_.motor.reflected_mass_kg * model_.motor.no_load_speed_mps / model_.motor.stall_force_n;
-  const double tau = std::min({body_tau, wheel_tau, motor_tau});
-  return std::max(1, static_cast<int>(std::ceil(model_.physics_step_s / (0.4 * tau))));
+  return std::max(1,
+                  static_cast<int>(std::ceil(model_.physics_step_s / (kSubstepOfTau * body_tau))));
 }
 
 void SkidSteer::SetDuty(double left, double right) {
@@ -195,12 +197,16 @@ void SkidSteer::Step(double motor_factor) {
   for (int k = 0; k < substeps_; ++k) {
     double fx = 0.0, fy = 0.0, torque = 0.0;
     std::array<double, 2> reaction{0.0, 0.0};
+    // How fast each side's force falls as the side speeds up (N per m/s): the ground's pull on
+    // its wheels and the motor's back-EMF.
+    std::array<double, 2> damping{0.0, 0.0};
     for (int i = 0; i < kNumWheels; ++i) {
       const int side = (i == kFrontLeft || i == kRearLeft) ? 0 : 1;
       const double cvx = vx - w * ry[i], cvy = vy + w * rx[i];  // contact point velocity
       const double slip_long = c * cvx + s * cvy - side_speed_mps_[side];
       const double slip_lat = -s * cvx + c * cvy;
-      const double scale = normal / std::sqrt(slip_long * slip_long + slip_lat * slip_lat + eps2);
+      const double slip2 = slip_long * slip_long + slip_lat * slip_lat + eps2;
+      const double scale = normal / std::sqrt(slip2);
       const double f_long = -friction.longitudinal * slip_long * scale;
       const double f_lat = -friction.lateral * slip_lat * scale;
       double wfx = c * f_long - s * f_lat;
@@ -215,18 +221,26 @@ void SkidSteer::Step(double motor_factor) {
       fy += wfy;
       torque += rx[i] * wfy - ry[i] * wfx;
       reaction[side] -= f_long;
+      damping[side] += friction.longitudinal * scale * (slip_lat * slip_lat + eps2) / slip2;
     }
     for (int side = 0; side < 2; ++side) {
       // DC motor: force falls linearly with speed (back-EMF); a released side brakes by a
       // fraction of the shorted motor's back-EMF.
       const double emf = side_speed_mps_[side] / motor.no_load_speed_mps;
-      const double drive = duty_[side] != 0.0
-                               ? motor.stall_force_n * (duty_[side] * motor_factor - emf)
-                               : -motor.release_brake * motor.stall_force_n * emf;
+      const bool driven = duty_[side] != 0.0;
+      const double emf_gain = driven ? 1.0 : motor.release_brake;
+      const double drive =
+          motor.stall_force_n * ((driven ? duty_[side] * motor_factor : 0.0) - emf_gain * emf);
+      damping[side] += emf_gain * motor.stall_force_n / motor.no_load_speed_mps;
       // Torque is proportional to current; under PWM the battery supplies the duty's share.
       current += motor.stall_current_a * std::abs(drive / motor.stall_force_n * duty_[side]);
-      side_speed_mps_[side] = GearStep(side_speed_mps_[side], drive + reaction[side],
-                                       motor.gear_friction_n, h / motor.reflected_mass_kg);
+      // Semi-implicit: a side's 5 g of reflected mass against that damping settles within a
+      // tenth of a millisecond, which an explicit step would have to resolve; this step takes the
+      // force at the step's end, linearised, and is stable at any length.
+      const double step_per_mass = h / motor.reflected_mass_kg;
+      side_speed_mps_[side] =
+          GearStep(side_speed_mps_[side], drive + reaction[side], motor.gear_friction_n,
+                   step_per_mass / (1.0 + step_per_mass * damping[side]));
     }
     vx += h * fx / mass;
     vy += h * fy / mass;

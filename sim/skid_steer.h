@@ -70,7 +70,8 @@ class SkidSteer {
   bool Released() const;
   // Released, the chassis still and touching nothing: a step would change nothing.
   bool AtRest() const;
-  // How many friction sub-steps a physics step needs for the explicit friction to stay stable.
+  // How many friction sub-steps a physics step needs for the chassis's explicit friction update
+  // to stay stable and within a fine integration.
   int FrictionSubsteps() const;
 
   RobotModel model_;
