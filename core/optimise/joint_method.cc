@@ -31,6 +31,9 @@ bool JointOptions::IsValid(std::string* error) const {
   if (!(outlier_px > 0.0) || outlier_rounds < 0) {
     return fail("joint optimisation: outlier_px must be positive and outlier_rounds not negative");
   }
+  if (!(outlier_ambiguous_above >= 0.0 && outlier_ambiguous_above <= 1.0)) {
+    return fail("joint optimisation: outlier_ambiguous_above must be in [0, 1]");
+  }
   if (!(merge_within_sides >= 0.0 && merge_within_sides < 1.0) || !(merge_facing_rad >= 0.0)) {
     return fail(
         "joint optimisation: merge_within_sides must be in [0, 1) (two markers are a side apart "
@@ -267,7 +270,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   std::unique_ptr<ceres::Problem> problem;
   ceres::Solver::Summary solved;
-  int iterations = 0, outliers = 0, removals = 0;
+  int iterations = 0, outliers = 0, removals = 0, ambiguous_removals = 0;
   // The pixels' noise, one standard deviation, as the last solution's residuals show it: the
   // odometry prior counts in the pixels' units, so its weight against them is that of its
   // deviations against the pixels' (a detector good to a tenth of a pixel outweighs it tenfold).
@@ -324,15 +327,29 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     iterations += solved.num_successful_steps + solved.num_unsuccessful_steps;
     // A view the solution explains this badly is a wrong association (a marker taken for
     // another of its ID) or a bad detection: the robust loss only tempers its pull on the map.
-    std::vector<View> kept;
-    if (removals < options.outlier_rounds) {
-      for (const View& v : views) {
-        if (ReprojectionRms({v}, camera, points, camera_from_marker) <= options.outlier_px) {
-          kept.push_back(v);
-        }
+    // The ambiguous ones are left out first, and the clear ones judged again without them: a
+    // far marker seen face on lands farthest off, so it is the likeliest to have been taken for
+    // a neighbour of its ID, and while such views pull the solution, the clear views they
+    // contradict are the ones it explains badly (L-room, seed 10: the origin re-seen from 3.6 m
+    // taken for the wall marker 42 cm from it held the loop open, and leaving out every view
+    // over 3 px at once dropped the near, clear views that close it).
+    std::vector<View> kept = views;
+    std::vector<bool> unexplained(views.size(), false);
+    bool ambiguous_unexplained = false;
+    for (size_t i = 0; i < views.size(); ++i) {
+      unexplained[i] =
+          ReprojectionRms({views[i]}, camera, points, camera_from_marker) > options.outlier_px;
+      if (unexplained[i] && views[i].observation->ambiguity > options.outlier_ambiguous_above) {
+        ambiguous_unexplained = true;
       }
-    } else {
-      kept = views;
+    }
+    int& rounds = ambiguous_unexplained ? ambiguous_removals : removals;
+    if (rounds < options.outlier_rounds) {
+      kept.clear();
+      for (size_t i = 0; i < views.size(); ++i) {
+        const bool ambiguous = views[i].observation->ambiguity > options.outlier_ambiguous_above;
+        if (!unexplained[i] || (ambiguous_unexplained && !ambiguous)) kept.push_back(views[i]);
+      }
     }
     if (kept.size() == views.size()) {
       if (with_odometry || !use_odometry) {
@@ -350,7 +367,7 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
                              options.min_pixel_sd_px);
       continue;  // again, with the odometry
     }
-    ++removals;
+    ++rounds;
     outliers += static_cast<int>(views.size() - kept.size());
     views = LinkedViews(kept, n_nodes, stop_of_photo, n_stops, &linked);
     if (views.empty()) return Unanchored(map, dropped, outliers);

@@ -120,6 +120,10 @@ struct JointOptions {
   // rest solved again, at most `outlier_rounds` times. Good views end within a pixel.
   double outlier_px = 3.0;
   int outlier_rounds = 2;
+  // While some view over `outlier_px` is more ambiguous than this (MarkerDetection::ambiguity),
+  // only such views are left out, and the clear ones are judged on the solution without them
+  // (at most `outlier_rounds` rounds of each). 1.0: every view over `outlier_px` at once.
+  double outlier_ambiguous_above = 0.3;
   // Two nodes of one ID that a solution places within `merge_within_sides` marker sides
   // (MapOptions::marker_side_m) of each other on the floor, facing within `merge_facing_rad`,
   // are one marker mapped twice: re-seen when the map's estimate had drifted beyond its

@@ -414,19 +414,16 @@ TEST(Optimise, AmbiguousViewsAreLeftOut) {
   EXPECT_EQ(OptimiseJoint(map, scene.options.camera, keep_all).summary.dropped_ambiguous, 0);
 }
 
-// A real map: scenarios/l-room-loop.yaml, seed 9, built by the whole pipeline in the simulator
-// (tests/data/optimise/l-room-seed9), with the true markers in its frame. Its loop re-sees the
-// origin only from 3.6 m away and nothing else links the first stops to the rest, so the views
-// alone barely fix the map's turn about the origin: solved alone they turned it 7 degrees (16 cm
-// RMS against 2.4 cm as built). The robot's motion between stops, added because the views leave
-// markers uncertain by more than 10 cm, holds it.
+// Real maps of scenarios/l-room-loop.yaml, built by the whole pipeline in the simulator
+// (tests/data/optimise/l-room-seed*), with the true markers in their frame.
 struct FloorErrors {
   double rms = 0.0, max = 0.0;
   int unmatched = 0;  // markers with no true one of their ID within 0.3 m
 };
 
-FloorErrors AgainstTruth(const std::vector<std::pair<int, Eigen::Vector2d>>& truth,
-                         const std::vector<std::pair<int, Eigen::Vector2d>>& placed) {
+using FloorMarkers = std::vector<std::pair<int, Eigen::Vector2d>>;
+
+FloorErrors AgainstTruth(const FloorMarkers& truth, const FloorMarkers& placed) {
   FloorErrors e;
   int n = 0;
   for (const auto& [id, xy] : placed) {
@@ -446,12 +443,12 @@ FloorErrors AgainstTruth(const std::vector<std::pair<int, Eigen::Vector2d>>& tru
   return e;
 }
 
-TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
-  const std::filesystem::path data =
-      std::filesystem::path(OTSLAM_SOURCE_DIR) / "tests/data/optimise/l-room-seed9";
-  const map::MarkerMap map = map::LoadMap(data / "map.json");
-  std::vector<std::pair<int, Eigen::Vector2d>> truth;
-  std::ifstream in(data / "true_markers.txt");
+const std::filesystem::path kLRoomData =
+    std::filesystem::path(OTSLAM_SOURCE_DIR) / "tests/data/optimise";
+
+FloorMarkers LRoomTruth() {
+  FloorMarkers truth;
+  std::ifstream in(kLRoomData / "l-room-true-markers.txt");
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
@@ -460,14 +457,25 @@ TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
     fields >> id >> xy.x() >> xy.y();
     truth.emplace_back(id, xy);
   }
+  return truth;
+}
+
+FloorMarkers FloorOf(const std::vector<map::MapMarker>& markers) {
+  FloorMarkers out;
+  for (const map::MapMarker& m : markers) {
+    out.emplace_back(m.id, m.T_map_marker.translation().head<2>());
+  }
+  return out;
+}
+
+// Seed 9: its loop re-sees the origin only from 3.6 m away and nothing else links the first
+// stops to the rest, so the views alone barely fix the map's turn about the origin: solved alone
+// they turned it 7 degrees (16 cm RMS against 2.4 cm as built). The robot's motion between stops,
+// added because the views leave markers uncertain by more than 10 cm, holds it.
+TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
+  const map::MarkerMap map = map::LoadMap(kLRoomData / "l-room-seed9/map.json");
+  const FloorMarkers truth = LRoomTruth();
   ASSERT_EQ(truth.size(), 27u);  // worlds/l-room.yaml: 19 wall markers, 8 on the boxes
-  const auto floor_of = [](const std::vector<map::MapMarker>& markers) {
-    std::vector<std::pair<int, Eigen::Vector2d>> out;
-    for (const map::MapMarker& m : markers) {
-      out.emplace_back(m.id, m.T_map_marker.translation().head<2>());
-    }
-    return out;
-  };
   const camera::CameraModel camera = camera::ThesisCamera();
   JointOptions options;
   options.max_ambiguity = 1.0;  // as `otslam run` does
@@ -475,9 +483,9 @@ TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
   views_only.odometry_sd_m = 0.0;
   const OptimisedMap alone = OptimiseJoint(map, camera, views_only);
   const OptimisedMap result = OptimiseJoint(map, camera, options);
-  const FloorErrors built = AgainstTruth(truth, floor_of(map::MapMarkers(map)));
-  const FloorErrors turned = AgainstTruth(truth, floor_of(alone.AsMapMarkers()));
-  const FloorErrors held = AgainstTruth(truth, floor_of(result.AsMapMarkers()));
+  const FloorErrors built = AgainstTruth(truth, FloorOf(map::MapMarkers(map)));
+  const FloorErrors turned = AgainstTruth(truth, FloorOf(alone.AsMapMarkers()));
+  const FloorErrors held = AgainstTruth(truth, FloorOf(result.AsMapMarkers()));
   // Measured: as built 2.4 / 4.8 cm; views alone 16.2 / 28.3 cm (5 markers beyond 0.3 m) and a
   // largest sigma of 23 cm; held 1.6 / 3.2 cm.
   EXPECT_EQ(built.unmatched, 0);
@@ -490,6 +498,37 @@ TEST(Optimise, JointHoldsTheTurnOfAMapLinkedOnlyByFarViews) {
   EXPECT_LE(held.max, built.max);
   EXPECT_LT(result.summary.rms_final_px, 1.0);
   EXPECT_EQ(result.summary.markers, static_cast<int>(map.Nodes().size()));
+}
+
+// Seed 10 (session 11's final tree): near the end of its loop, the map's estimate 45 cm and 12
+// degrees off, the robot saw the origin from 3.5-3.6 m, face on (ambiguity 0.5-0.95), and the
+// map took it for node 4, the wall marker 42 cm from it across the corner; the box marker node 1,
+// seen again from 1.3-1.8 m, closes the loop. The first solution, held open by node 4's wrong
+// views, explained neither those (3-4 px) nor node 1's first, clear views (9-10 px); leaving out
+// every view over 3 px at once took node 1's first views away, then the origin's nearest view,
+// and the rest of the map came out a quarter turn about the east corner (21 of its 24 markers
+// more than 30 cm from every true marker of their ID). The ambiguous views left out first, the
+// clear ones agree with the rest.
+TEST(Optimise, JointLeavesOutAmbiguousViewsBeforeTheClearOnesTheyContradict) {
+  const map::MarkerMap map = map::LoadMap(kLRoomData / "l-room-seed10/map.json");
+  const FloorMarkers truth = LRoomTruth();
+  const camera::CameraModel camera = camera::ThesisCamera();
+  JointOptions options;
+  options.max_ambiguity = 1.0;  // as `otslam run` does
+  JointOptions all_at_once = options;
+  all_at_once.outlier_ambiguous_above = 1.0;
+  const OptimisedMap turned = OptimiseJoint(map, camera, all_at_once);
+  const OptimisedMap result = OptimiseJoint(map, camera, options);
+  const FloorErrors at_once = AgainstTruth(truth, FloorOf(turned.AsMapMarkers()));
+  const FloorErrors first = AgainstTruth(truth, FloorOf(result.AsMapMarkers()));
+  // Measured: as built 16.4 / 28.6 cm (9 markers beyond 0.3 m); all at once 21 beyond 0.3 m
+  // (the 3 left within 0.1 cm); ambiguous first 0.2 / 0.4 cm, 16 views left out, 6 nodes merged.
+  EXPECT_GT(at_once.unmatched, 10) << "all at once no longer turns it";
+  EXPECT_EQ(first.unmatched, 0);
+  EXPECT_LE(first.rms, 0.02);
+  EXPECT_LE(first.max, 0.05);
+  EXPECT_LT(result.summary.rms_final_px, 1.0);
+  EXPECT_GT(result.summary.dropped_outliers, 0);
 }
 
 // Where the views pin every marker (the thesis arena), the robot's motion is left out: the result
