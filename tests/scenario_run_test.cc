@@ -118,10 +118,12 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // Disabled until the scenario meets every expectation on seeds 1-10: with the side look, turns
 // measured only through references within 2 m, the loop closed only on a view of the origin
 // from within 2 m, an association gate growing with range (scenarios/l-room-loop.yaml) and the
-// joint BA merging a marker mapped twice, no seed touches anything and seed 1 passes here, but
-// 3 of 10 seeds still fail, and other noise draws alone took it to 6 failing and 2 touching.
+// joint BA merging a marker mapped twice and leaving out unexplained ambiguous views first (session
+// 12: seed 10's map is no longer a quarter turn off), no seed touches anything and seed 1 passes
+// here, but 2 of 10 seeds still fail (6 and 7: 2.5 and 5.8 cm RMS, pulled by far views of the east
+// end), and other noise draws alone took it to 6 failing and 2 touching.
 // docs/scenario-runs.md has every seed.
-// Disabled: 3 of seeds 1-10 fail, and the count moves with changes outside the room (above).
+// Disabled: 2 of seeds 1-10 fail, and the count moves with changes outside the room (above).
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
