@@ -20,6 +20,7 @@
 #include "core/markers/detector.h"
 #include "sim/camera_mount.h"
 #include "sim/camera_warp.h"
+#include "sim/procedural_texture.h"
 #include "sim/renderer.h"
 #include "sim/sensor_effects.h"
 #include "sim/world_loader.h"
@@ -95,6 +96,27 @@ void BM_SensorEffects(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SensorEffects)->Unit(benchmark::kMillisecond);
+
+// The procedural textures alone, as baking reads them: 2 mm texels, row by row, over a metre by
+// 30 cm of the thesis arena's floor (tiles), walls (wood) or boxes (cardboard).
+void BM_Albedo(benchmark::State& state) {
+  const Textures& looks = Arena().textures;
+  const SurfaceTexture* textures[] = {&looks.floor, &looks.walls, &looks.boxes};
+  const SurfaceTexture& texture = *textures[state.range(0)];
+  double sum = 0.0;
+  for (auto _ : state) {
+    for (int j = 0; j < 150; ++j) {
+      for (int i = 0; i < 500; ++i) {
+        sum +=
+            Albedo(texture, looks.seed, Eigen::Vector2d((i + 0.5) * 0.002, (j + 0.5) * 0.002)).x();
+      }
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * 500 * 150);
+}
+// 0 floor, 1 walls, 2 boxes
+BENCHMARK(BM_Albedo)->ArgName("surface")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 // A fresh renderer and its first photo; the first iteration also pays for what the process
 // keeps (the marker bitmaps, llvmpipe's start).

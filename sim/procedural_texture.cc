@@ -22,6 +22,29 @@ double Hash(std::int64_t i, std::int64_t j, std::uint64_t seed) {
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
+// std::floor to an integer, the same value: without SSE4.1 (x86-64's baseline, which this build
+// targets) std::floor is a call into libm, and baking calls it two to eight times per texel.
+// Exact for |x| < 2^63 (a texture's lattice coordinates are far smaller).
+std::int64_t Floor(double x) {
+  const auto i = static_cast<std::int64_t>(x);  // toward zero
+  return i - (x < static_cast<double>(i) ? 1 : 0);
+}
+
+// Hash again of the lattice point asked for last: a tile or a board spans a hundred texels and
+// more, and baking asks for its hash at every one of them.
+struct LastHash {
+  double operator()(std::int64_t at_i, std::int64_t at_j, std::uint64_t of_seed) {
+    if (!filled || at_i != i || at_j != j || of_seed != seed) {
+      *this = {true, at_i, at_j, of_seed, Hash(at_i, at_j, of_seed)};
+    }
+    return value;
+  }
+  bool filled = false;
+  std::int64_t i = 0, j = 0;
+  std::uint64_t seed = 0;
+  double value = 0.0;
+};
+
 double Fade(double t) { return t * t * (3.0 - 2.0 * t); }
 
 // Three octaves of value noise, in [0, 1].
@@ -33,12 +56,12 @@ double Fractal(double x, double y, std::uint64_t seed) {
 
 // Brightness factor of each pattern around 1; `c` is the texture's contrast.
 double Tiles(double a, double b, double side, double c, std::uint64_t seed) {
-  const double ia = std::floor(a / side), ib = std::floor(b / side);
+  thread_local LastHash tile_hash;
+  const std::int64_t ia = Floor(a / side), ib = Floor(b / side);
   const double grout = 0.004;  // m
-  const double ea = a - ia * side, eb = b - ib * side;
+  const double ea = a - static_cast<double>(ia) * side, eb = b - static_cast<double>(ib) * side;
   const bool in_grout = std::min({ea, eb, side - ea, side - eb}) < grout / 2;
-  const double tile =
-      1.0 + c * (Hash(static_cast<std::int64_t>(ia), static_cast<std::int64_t>(ib), seed) - 0.5);
+  const double tile = 1.0 + c * (tile_hash(ia, ib, seed) - 0.5);
   const double mottle = 1.0 + c * (Fractal(a / 0.04, b / 0.04, seed + 7) - 0.5);
   return (in_grout ? 0.7 : tile) * mottle;
 }
@@ -53,32 +76,30 @@ double WoodGrain(double a, double b, double spacing, double c, std::uint64_t see
 }
 
 double Planks(double a, double b, double width, double c, std::uint64_t seed) {
-  const double row = std::floor(b / width);
-  const std::int64_t r = static_cast<std::int64_t>(row);
+  const std::int64_t r = Floor(b / width);
+  const double row = static_cast<double>(r);
   const double length = 1.2;  // m, boards staggered per row
-  const double shifted = a + Hash(r, 17, seed) * length;
-  const double board = std::floor(shifted / length);
-  const double eb = b - row * width, ea = shifted - board * length;
+  thread_local LastHash row_hash, board_hash;
+  const double shifted = a + row_hash(r, 17, seed) * length;
+  const std::int64_t board = Floor(shifted / length);
+  const double eb = b - row * width, ea = shifted - static_cast<double>(board) * length;
   if (std::min(eb, width - eb) < 0.0015 || std::min(ea, length - ea) < 0.0015) return 0.55;
-  const double tone = 1.0 + 1.2 * c * (Hash(r, static_cast<std::int64_t>(board), seed + 5) - 0.5);
+  const double tone = 1.0 + 1.2 * c * (board_hash(r, board, seed + 5) - 0.5);
   return tone * WoodGrain(a, b, width / 9.0, 0.6 * c, seed + static_cast<std::uint64_t>(r));
 }
 
 double Cardboard(double a, double b, double flute, double c, std::uint64_t seed) {
   const double ridges = 0.25 * std::sin(2.0 * std::numbers::pi * a / flute);
   const double blotch = Fractal(a / 0.08, b / 0.08, seed) - 0.5;
-  const double speckle = Hash(static_cast<std::int64_t>(std::floor(a / 0.0015)),
-                              static_cast<std::int64_t>(std::floor(b / 0.0015)), seed + 9) -
-                         0.5;
+  const double speckle = Hash(Floor(a / 0.0015), Floor(b / 0.0015), seed + 9) - 0.5;
   return 1.0 + c * (ridges + 1.2 * blotch + 0.5 * speckle);
 }
 
 }  // namespace
 
 double ValueNoise(double x, double y, std::uint64_t seed) {
-  const double fx = std::floor(x), fy = std::floor(y);
-  const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
-  const double u = Fade(x - fx), v = Fade(y - fy);
+  const std::int64_t i = Floor(x), j = Floor(y);
+  const double u = Fade(x - static_cast<double>(i)), v = Fade(y - static_cast<double>(j));
   // The four corners' hashes are most of a texture's baking (12 of splitmix's rounds per octave),
   // and neighbouring texels mostly fall in the same lattice cell: each cell's corners are kept in
   // a small cache, indexed by the cell and the seed, so they are hashed once per cell and stream
