@@ -52,7 +52,8 @@ SensorEffects::SensorEffects(const RendererOptions& options, int width, int heig
     }
   }
   if (options.noise_sigma > 0.0) {
-    noise_ = SharedGaussianTable(static_cast<size_t>(4) * width * height * 3, options.noise_sigma);
+    noise_ = SharedGaussianTable(static_cast<size_t>(4) * width * height * channels_,
+                                 options.noise_sigma);
   }
 }
 
