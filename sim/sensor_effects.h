@@ -25,9 +25,8 @@ class SensorEffects {
   int channels_;
   double blur_sigma_px_;
   cv::Mat gain_;  // CV_32F, one per sample (pixel and channel): 1 at the centre, less outward
-  // N(0, noise_sigma^2) samples, four images' worth (of their channels: a grey 640x480 takes
-  // 5 MB and 30 ms to make, a third of the BGR table it once was); shared by the renderers of a
-  // process.
+  // N(0, noise_sigma^2) samples, four images' worth of their own channels (for a grey 640x480,
+  // 5 MB and a third of the BGR table's time to make); shared by the renderers of a process.
   std::shared_ptr<const std::vector<float>> noise_;
 };
 
