@@ -6,13 +6,15 @@
 // renderer runs it in the calling thread unless LP_NUM_THREADS says otherwise); on one core:
 //     taskset -c 0 build/release/bench/render_bench
 // With --accuracy instead: how well the detector reads the markers of the photos (ID, points and
-// facing against the truth), so that a cheaper photo can be shown to read as well:
-//     build/release/bench/render_bench --accuracy
+// facing against the truth), so that a cheaper photo can be shown to read as well; at the
+// default supersampling or the one given:
+//     build/release/bench/render_bench --accuracy [supersampling]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <string_view>
 #include <vector>
@@ -69,7 +71,8 @@ void BM_Photo(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Photo)
-    // 0 default (grey, 2x2 supersampling around the markers), 1 one sample per pixel, 2 one
+    // 0 default (grey, 2x2 supersampling around the markers), 1 one sample per pixel (the
+    // markers' edges by their coverage, GlScene::CoverMarkers), 2 one
     // sample and MSAA 4, 3 colour (2x2 around the markers), 4 2x2 over the whole photo
     ->ArgName("config")
     ->DenseRange(kDefault, kWholePhotoSupersampled)
@@ -140,13 +143,16 @@ double Quantile(std::vector<double> values, double q) {
 }
 
 // Photos from a grid of robot poses over the arena (every 20 cm, eight headings, the default
-// options and noise), each detected; every marker whose square lies wholly in the photo, faces
-// the camera within 70 degrees and spans at least 20 px is expected. Prints the detection count,
-// wrong IDs, detections of no marker, the six points' error against their true projections and
-// the error of the marker's facing (the angle between the detected and the true normals).
-int Accuracy() {
+// options and noise, at `supersampling`), each detected; every marker whose square lies wholly in
+// the photo, faces the camera within 70 degrees and spans at least 20 px is expected. Prints the
+// detection count, wrong IDs, detections of no marker, the six points' error against their true
+// projections and the error of the marker's facing (the angle between the detected and the true
+// normals).
+int Accuracy(int supersampling) {
   const World& world = Arena();
-  Renderer renderer(world, DefaultRendererOptions());
+  RendererOptions options = DefaultRendererOptions();
+  options.supersampling = supersampling;
+  Renderer renderer(world, options);
   const camera::CameraModel camera = camera::ThesisCamera();
   CameraMountModel mount;
   mount.height_m = 0.13;
@@ -236,7 +242,15 @@ int Accuracy() {
 }  // namespace otslam::sim
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::string_view(argv[1]) == "--accuracy") return otslam::sim::Accuracy();
+  if (argc >= 2 && std::string_view(argv[1]) == "--accuracy") {
+    const int supersampling =
+        argc == 3 ? std::atoi(argv[2]) : otslam::sim::RendererOptions{}.supersampling;
+    if (argc > 3 || supersampling < 1 || supersampling > 4) {
+      std::fprintf(stderr, "usage: render_bench --accuracy [supersampling 1..4]\n");
+      return 1;
+    }
+    return otslam::sim::Accuracy(supersampling);
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

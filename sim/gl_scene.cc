@@ -14,6 +14,7 @@
 
 #include "core/markers/marker_model.h"
 #include "sim/lighting.h"
+#include "sim/marker_regions.h"
 #include "sim/procedural_texture.h"
 
 namespace otslam::sim {
@@ -454,6 +455,34 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// A marker as printed, in its frame (metres): the black square [-h, h] x [-h, h], the quiet zone
+// out to q, the white triangle's vertices and the outward unit normals of its edges (edge k from
+// vertex k to k + 1).
+struct Outline {
+  double h = 0.0, q = 0.0;
+  Eigen::Vector2d triangle[3], triangle_normal[3];
+};
+
+Outline OutlineOf(const PlacedMarker& marker) {
+  Outline outline;
+  outline.h = marker.side_m / 2;
+  outline.q = outline.h + marker.quiet_zone_m;
+  const markers::ModelPoints& model = markers::MarkerModelPoints(marker.id);
+  Eigen::Vector2d* v = outline.triangle;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector2d m =
+        k < 2 ? model[2 + k] : Eigen::Vector2d(markers::kModelSide / 2, markers::kModelSide / 2);
+    v[k] = markers::ModelToMarkerFrame(m, marker.side_m).head<2>();
+  }
+  const bool counter_clockwise = Cross(v[1] - v[0], v[2] - v[0]) > 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector2d t = (v[(k + 1) % 3] - v[k]).normalized();
+    outline.triangle_normal[k] =
+        counter_clockwise ? Eigen::Vector2d(t.y(), -t.x()) : Eigen::Vector2d(-t.y(), t.x());
+  }
+  return outline;
+}
+
 // The point where the lines n_a . (p - v) = d_a and n_b . (p - v) = d_b meet: a polygon's
 // vertex `v` with its two edges moved along their normals.
 Eigen::Vector2d Offset(const Eigen::Vector2d& v, const Eigen::Vector2d& n_a, double d_a,
@@ -510,7 +539,8 @@ void GlScene::AppendMarkers(std::span<const PlacedMarker> markers,
     // on it, and the quiet zone around: the ramp gives each sample the share of ink a pixel
     // around it would hold, which the detector's subpixel edges read (without it, 2x2 samples
     // place a straight edge to the nearest half pixel: up to 0.25 px off).
-    const double h = marker.side_m / 2, q = h + marker.quiet_zone_m;
+    const Outline outline = OutlineOf(marker);
+    const double h = outline.h, q = outline.q;
     const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     Eigen::Vector2d n[4];  // outward normal of edge k, from corner k to k + 1
     double w[4];
@@ -534,21 +564,13 @@ void GlScene::AppendMarkers(std::span<const PlacedMarker> markers,
 
     // The white triangle over the square, its edges ramped the same way (at most its inradius,
     // so that the shrunk triangle stays a triangle).
-    const markers::ModelPoints& model = markers::MarkerModelPoints(marker.id);
-    Eigen::Vector2d v[3];
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d m =
-          k < 2 ? model[2 + k] : Eigen::Vector2d(markers::kModelSide / 2, markers::kModelSide / 2);
-      v[k] = markers::ModelToMarkerFrame(m, marker.side_m).head<2>();
-    }
-    const double area = Cross(v[1] - v[0], v[2] - v[0]) / 2;
-    const double inradius =
-        std::abs(area) * 2 / ((v[1] - v[0]).norm() + (v[2] - v[1]).norm() + (v[0] - v[2]).norm());
-    Eigen::Vector2d tn[3];
+    const Eigen::Vector2d* v = outline.triangle;
+    const Eigen::Vector2d* tn = outline.triangle_normal;
+    const double inradius = std::abs(Cross(v[1] - v[0], v[2] - v[0])) /
+                            ((v[1] - v[0]).norm() + (v[2] - v[1]).norm() + (v[0] - v[2]).norm());
     double tw[3];
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d t = (v[(k + 1) % 3] - v[k]).normalized();
-      tn[k] = area > 0 ? Eigen::Vector2d(t.y(), -t.x()) : Eigen::Vector2d(-t.y(), t.x());
+      const Eigen::Vector2d t(-tn[k].y(), tn[k].x());  // along the edge, either way
       tw[k] = ramp(t, tn[k], inradius);
     }
     Eigen::Vector2d tin[3], tout[3];
@@ -588,6 +610,298 @@ void GlScene::DrawMarkerMesh(const MarkerMesh& mesh) const {
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+namespace {
+
+// A convex polygon of at most kMaxCorners corners (a pixel's box clipped by a few half-planes).
+struct Clipped {
+  static constexpr int kMaxCorners = 12;
+  Eigen::Vector2d corner[kMaxCorners];
+  int n = 0;
+  Clipped() {
+    for (Eigen::Vector2d& c : corner) c.setZero();
+  }
+
+  // What lies on the side n . p <= offset (Sutherland-Hodgman against one line).
+  Clipped Inside(const Eigen::Vector2d& normal, double offset) const {
+    Clipped out;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = corner[i];
+      const Eigen::Vector2d& b = corner[(i + 1) % n];
+      const double da = normal.dot(a) - offset, db = normal.dot(b) - offset;
+      if (da <= 0) out.corner[out.n++] = a;
+      if ((da < 0) != (db < 0) && da != db && out.n < kMaxCorners) {
+        out.corner[out.n++] = a + (da / (da - db)) * (b - a);
+      }
+    }
+    return out;
+  }
+  double Area() const {
+    double twice = 0.0;
+    for (int i = 0; i < n; ++i) twice += Cross(corner[i], corner[(i + 1) % n]);
+    return std::abs(twice) / 2;
+  }
+};
+
+}  // namespace
+
+const markers::UndistortionGrid& GlScene::GridFor(const camera::CameraModel& camera) {
+  for (const markers::UndistortionGrid& grid : grids_) {
+    if (SameCamera(grid.camera(), camera)) return grid;
+  }
+  // Every 4 pixels (grids of 1 and 2 pixels gave the same render_bench --accuracy figures).
+  return grids_.emplace_back(camera, 4);
+}
+
+void GlScene::CoverMarkers(const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
+                           std::span<const RenderBody> bodies, cv::Mat& photo) {
+  assert(options_.multisamples == 1 && warp.supersampling == 1);
+  MakeCurrent();
+  const Target& target = TargetFor(warp.pinhole.width, warp.pinhole.height);
+  CoverMarkersOf(world_.markers, Eigen::Isometry3d::Identity(), T_world_camera, warp, target,
+                 photo);
+  for (const RenderBody& body : bodies) {
+    CoverMarkersOf(body.markers, body.T_world_body, T_world_camera, warp, target, photo);
+  }
+}
+
+void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
+                             const Eigen::Isometry3d& T_world_frame,
+                             const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
+                             const Target& target, cv::Mat& photo) {
+  const camera::CameraModel& camera = warp.camera;
+  const camera::CameraModel& pinhole = warp.pinhole;
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  cv::Mat depth;
+  const markers::UndistortionGrid& grid = GridFor(camera);
+  for (const PlacedMarker& marker : markers) {
+    const Eigen::Isometry3d T_world_marker = T_world_frame * marker.T_world_marker;
+    const Eigen::Vector3d normal = -T_world_marker.linear().col(2);  // out of its surface
+    if (normal.dot(T_world_camera.translation() - T_world_marker.translation()) <= 0.0) continue;
+    const Eigen::Isometry3d T_camera_marker = T_camera_world * T_world_marker;
+    const Outline outline = OutlineOf(marker);
+    const double q = outline.q;
+    // The pixels it may cover (the quiet zone through the lens, cut at the camera's plane).
+    PlacedMarker placed = marker;
+    placed.T_world_marker = T_world_marker;
+    const std::vector<cv::Rect> region =
+        MarkerRegions(T_world_camera, camera, pinhole, std::span(&placed, 1), {1, 0});
+    if (region.empty()) continue;
+    const cv::Rect& box = region.front();
+    // Pinhole pixel (x, y, 1) to marker point (mx, my, 1) up to scale: the inverse of the
+    // pinhole's view of the marker's plane.
+    Eigen::Matrix3d plane;
+    plane << T_camera_marker.linear().col(0), T_camera_marker.linear().col(1),
+        T_camera_marker.translation();
+    Eigen::Matrix3d K;
+    K << pinhole.fx, 0, pinhole.cx, 0, pinhole.fy, pinhole.cy, 0, 0, 1;
+    const Eigen::Matrix3d H = (K * plane).inverse();
+    // Pinhole pixels per photo pixel at the marker's centre (the lens's Jacobian), which sizes
+    // each pixel's box on the marker.
+    const Eigen::Vector2d centre = camera.Project(T_camera_marker.translation());
+    auto pinhole_at = [&](const Eigen::Vector2d& u) {
+      const Eigen::Vector2d xy = camera.Undistort(u);
+      return Eigen::Vector2d(pinhole.fx * xy.x() + pinhole.cx, pinhole.fy * xy.y() + pinhole.cy);
+    };
+    Eigen::Matrix2d lens;
+    lens.col(0) =
+        (pinhole_at(centre + Eigen::Vector2d(1, 0)) - pinhole_at(centre - Eigen::Vector2d(1, 0))) /
+        2;
+    lens.col(1) =
+        (pinhole_at(centre + Eigen::Vector2d(0, 1)) - pinhole_at(centre - Eigen::Vector2d(0, 1))) /
+        2;
+    if (!lens.allFinite()) continue;
+
+    // The depth the last view holds where it drew this marker: the plane's window depth, affine
+    // in the pinhole's pixels (1 / z is), less the polygon offset. Anything nearer by more than
+    // a few millimetres hides the marker there.
+    const Eigen::Vector3d n_camera = T_camera_marker.linear().col(2);
+    const double n_dot_c = n_camera.dot(T_camera_marker.translation());
+    const double a = (kFar + kNear) / (kFar - kNear), b = -2.0 * kFar * kNear / (kFar - kNear);
+    // Window depth 0.5 + 0.5 a + 0.5 b / z, where 1 / z = n . ((x - cx) / fx, (y - cy) / fy, 1)
+    // / (n . c) for the plane's normal n and centre c.
+    const double dx = 0.5 * b * n_camera.x() / pinhole.fx / n_dot_c;
+    const double dy = 0.5 * b * n_camera.y() / pinhole.fy / n_dot_c;
+    const double d0 = 0.5 + 0.5 * a +
+                      0.5 * b *
+                          (n_camera.z() - n_camera.x() * pinhole.cx / pinhole.fx -
+                           n_camera.y() * pinhole.cy / pinhole.fy) /
+                          n_dot_c;
+    const double z_centre = T_camera_marker.translation().z();
+    const double tolerance = 2 * std::max(std::abs(dx), std::abs(dy)) + 16.0 / (1 << 24) +
+                             0.5 * std::abs(b) * 0.003 / (z_centre * z_centre);
+    const cv::Rect reads = warp.PinholeRectFor(box);
+    if (reads.empty()) continue;
+    depth.create(reads.height, reads.width, CV_32F);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    glPixelStorei(GL_PACK_ROW_LENGTH, reads.width);
+    glReadPixels(reads.x, reads.y, reads.width, reads.height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                 depth.ptr());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    auto shows_marker = [&](int x, int y) {
+      const int c = std::clamp(x - reads.x, 0, reads.width - 1);
+      const int r = std::clamp(y - reads.y, 0, reads.height - 1);
+      return depth.at<float>(r, c) >= d0 + dx * x + dy * y - tolerance;
+    };
+
+    // Paper's and ink's shade at the quiet zone's corners, interpolated across the marker as the
+    // view's vertex colours are (clamped to full scale as OpenGL clamps them).
+    Eigen::Vector3d paper[4], ink[4];
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p =
+          T_world_marker * Eigen::Vector3d(k % 2 ? q : -q, k / 2 ? q : -q, 0.0);
+      paper[k] = Shade(Eigen::Vector3d::Constant(kPaperAlbedo), p, normal).cwiseMin(1.0);
+      ink[k] = Shade(Eigen::Vector3d::Constant(kInkAlbedo), p, normal).cwiseMin(1.0);
+    }
+    // The square's sides' outward normals (each side at distance h from the centre) and the
+    // triangle's edges as half-planes n . m <= offset.
+    const Eigen::Vector2d sides[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+    struct HalfPlane {
+      Eigen::Vector2d n;
+      double offset;
+    } triangle[3];
+    for (int k = 0; k < 3; ++k) {
+      triangle[k] = {outline.triangle_normal[k],
+                     outline.triangle_normal[k].dot(outline.triangle[k])};
+    }
+    const bool has_map = !warp.map1.empty();
+    const double h00 = H(0, 0), h01 = H(0, 1), h02 = H(0, 2), h10 = H(1, 0), h11 = H(1, 1),
+                 h12 = H(1, 2), h20 = H(2, 0), h21 = H(2, 1), h22 = H(2, 2);
+    const double h = outline.h;
+    const int channels = photo.channels();
+    // Pixel (u, v): where the warp reads it in the view (its ray, not the maps' 1/32 px), the
+    // first of the view's pixels it reads (x0, y0), its point on the marker and its box there,
+    // half-sides half_u and half_v (marker metres) from the view's Jacobian at the point and the
+    // lens's at the centre. False when the ray misses the marker's plane.
+    auto footprint_at = [&](int u, int v, int* x0, int* y0, Eigen::Vector2d* m,
+                            Eigen::Vector2d* half_u, Eigen::Vector2d* half_v) {
+      double x = u, y = v;
+      *x0 = u;
+      *y0 = v;
+      if (has_map) {
+        const Eigen::Vector2d ray = grid.Lookup(Eigen::Vector2d(u, v));
+        x = pinhole.fx * ray.x() + pinhole.cx;
+        y = pinhole.fy * ray.y() + pinhole.cy;
+        const cv::Vec2s& first = warp.map1.at<cv::Vec2s>(v, u);
+        *x0 = first[0];
+        *y0 = first[1];
+      }
+      const double w = h20 * x + h21 * y + h22;
+      if (!(w > 0.0)) return false;
+      *m = Eigen::Vector2d((h00 * x + h01 * y + h02) / w, (h10 * x + h11 * y + h12) / w);
+      const double a00 = (h00 - m->x() * h20) / w, a01 = (h01 - m->x() * h21) / w;
+      const double a10 = (h10 - m->y() * h20) / w, a11 = (h11 - m->y() * h21) / w;
+      *half_u = Eigen::Vector2d(a00 * lens(0, 0) + a01 * lens(1, 0),
+                                a10 * lens(0, 0) + a11 * lens(1, 0)) /
+                2;
+      *half_v = Eigen::Vector2d(a00 * lens(0, 1) + a01 * lens(1, 1),
+                                a10 * lens(0, 1) + a11 * lens(1, 1)) /
+                2;
+      return true;
+    };
+    // The view's pixels farther than a few pixels from every edge of the square and the triangle
+    // are plain paper or ink, which its warp reads well: tiles of the photo that hold no pixel
+    // nearer are left as they are (a marker's pixels are mostly such).
+    constexpr int kTile = 8;
+    constexpr double kNearEdgePx = 9.0;  // the tile's half-diagonal, the box, the view's ramp
+    auto near_an_edge = [&](const cv::Rect& tile) {
+      int x0, y0;
+      Eigen::Vector2d m, half_u, half_v;
+      if (!footprint_at(tile.x + tile.width / 2, tile.y + tile.height / 2, &x0, &y0, &m, &half_u,
+                        &half_v)) {
+        return true;
+      }
+      auto far_from = [&](const Eigen::Vector2d& n, double offset) {
+        const double metres_per_px = 2 * std::hypot(n.dot(half_u), n.dot(half_v));
+        return std::abs(n.dot(m) - offset) > kNearEdgePx * metres_per_px;
+      };
+      for (const Eigen::Vector2d& n : sides) {
+        if (!far_from(n, h)) return true;
+      }
+      for (const HalfPlane& edge : triangle) {
+        if (!far_from(edge.n, edge.offset)) return true;
+      }
+      return false;
+    };
+    for (int ty = box.y; ty < box.y + box.height; ty += kTile) {
+      for (int tx = box.x; tx < box.x + box.width; tx += kTile) {
+        const cv::Rect tile = cv::Rect(tx, ty, kTile, kTile) & box;
+        if (!near_an_edge(tile)) continue;
+        for (int v = tile.y; v < tile.y + tile.height; ++v) {
+          std::uint8_t* out = photo.ptr<std::uint8_t>(v);
+          for (int u = tile.x; u < tile.x + tile.width; ++u) {
+            int x0, y0;
+            Eigen::Vector2d m, half_u, half_v;
+            if (!footprint_at(u, v, &x0, &y0, &m, &half_u, &half_v)) continue;
+            if (std::max(std::abs(m.x()), std::abs(m.y())) >= q) continue;
+            // How far the box reaches across a line with normal n.
+            auto reach = [&](const Eigen::Vector2d& n) {
+              return std::abs(n.dot(half_u)) + std::abs(n.dot(half_v));
+            };
+            const double reach_x = std::abs(half_u.x()) + std::abs(half_v.x());
+            const double reach_y = std::abs(half_u.y()) + std::abs(half_v.y());
+            // Only pixels wholly on the paper and ink: the quiet zone's outer edge stays as drawn.
+            if (std::abs(m.x()) + reach_x > q || std::abs(m.y()) + reach_y > q) continue;
+            if (!shows_marker(x0, y0) || !shows_marker(x0 + 1, y0) || !shows_marker(x0, y0 + 1) ||
+                !shows_marker(x0 + 1, y0 + 1)) {
+              continue;
+            }
+            // Whether the box lies wholly inside (1), outside (0) or across (-1) the square and the
+            // triangle.
+            const double out_x = std::abs(m.x()) - h, out_y = std::abs(m.y()) - h;
+            const int in_square = out_x >= reach_x || out_y >= reach_y     ? 0
+                                  : out_x <= -reach_x && out_y <= -reach_y ? 1
+                                                                           : -1;
+            int in_triangle = in_square == 0 ? 0 : 1;
+            for (int k = 0; k < 3 && in_triangle != 0; ++k) {
+              const double d = triangle[k].n.dot(m) - triangle[k].offset, r = reach(triangle[k].n);
+              if (d >= r) {
+                in_triangle = 0;
+              } else if (d > -r) {
+                in_triangle = -1;
+              }
+            }
+            double ink_share = in_square == 1 && in_triangle == 0 ? 1.0 : 0.0;
+            if (in_square == -1 || in_triangle == -1) {
+              // The exact share of the box: ink is the square less the triangle within it.
+              Clipped footprint;
+              footprint.n = 4;
+              footprint.corner[0] = m - half_u - half_v;
+              footprint.corner[1] = m + half_u - half_v;
+              footprint.corner[2] = m + half_u + half_v;
+              footprint.corner[3] = m - half_u + half_v;
+              const double area = footprint.Area();
+              double square = area, inside_triangle = 0.0;
+              if (in_square == -1) {
+                Clipped c = footprint;
+                for (int k = 0; k < 4 && c.n > 0; ++k) c = c.Inside(sides[k], h);
+                square = c.Area();
+              }
+              if (in_triangle != 0) {
+                Clipped c = footprint;
+                for (int k = 0; k < 3 && c.n > 0; ++k) {
+                  c = c.Inside(triangle[k].n, triangle[k].offset);
+                }
+                inside_triangle = c.Area();
+              }
+              ink_share = std::clamp((square - inside_triangle) / area, 0.0, 1.0);
+            }
+            const double s = (m.x() / q + 1) / 2, t = (m.y() / q + 1) / 2;
+            const double weight[4] = {(1 - s) * (1 - t), s * (1 - t), (1 - s) * t, s * t};
+            for (int c = 0; c < channels; ++c) {
+              const int rgb = channels == 1 ? 0 : 2 - c;  // the photo is BGR
+              double value = 0.0;
+              for (int k = 0; k < 4; ++k) {
+                value += weight[k] * ((1.0 - ink_share) * paper[k][rgb] + ink_share * ink[k][rgb]);
+              }
+              out[channels * u + c] = cv::saturate_cast<std::uint8_t>(255.0 * value);
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 void GlScene::DrawBody(const RenderBody& body) {

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "core/camera/camera_model.h"
+#include "core/markers/edge_lines.h"
+#include "sim/camera_warp.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 
@@ -29,8 +31,8 @@ class GlScene {
   // footprint, blended. kNearestMipmap: from the nearest level alone, bilinearly, which llvmpipe
   // draws a tenth faster; seams show where the level changes, at most a few grey levels on
   // surfaces seen far and at grazing angles (0.03 grey levels on average over render_bench's
-  // views, 13 at most). For views whose marker regions are drawn again at 2x2 (the markers
-  // themselves are untextured polygons).
+  // views, 13 at most). For views whose markers are drawn again, at 2x2 in their regions or by
+  // CoverMarkers (the markers themselves are untextured polygons).
   enum class Filtering { kTrilinear, kNearestMipmap };
 
   // The view through `pinhole` (its distortion is ignored), grey (CV_8UC1) or BGR (CV_8UC3) as
@@ -41,6 +43,17 @@ class GlScene {
   const cv::Mat& Render(const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
                         std::span<const RenderBody> bodies, std::span<const cv::Rect> regions = {},
                         Filtering filtering = Filtering::kTrilinear);
+
+  // Sets each pixel of `photo` near a marker's edges that shows only its paper and ink to the
+  // share of ink a pixel-sized box there holds (the box filter), computed from the marker's
+  // outline through the lens: `photo` is the last view (drawn through warp.pinhole at one sample,
+  // without multisampling) warped by `warp`. The warp's bilinear reads blur the view's one-pixel
+  // edge ramps by up to a pixel more, unevenly with the reads' phase, and the detector read the
+  // points 0.06 px off at the median (render_bench --accuracy), four times the error at 2x2
+  // supersampling. Pixels where something hides the marker (the last view's depth says so), near
+  // its quiet zone's outer edge or far from its edges are left as the view drew them.
+  void CoverMarkers(const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
+                    std::span<const RenderBody> bodies, cv::Mat& photo);
 
  private:
   // A planar rectangle of a static surface: origin + s * axis_a + t * axis_b for s, t in 0..1,
@@ -90,6 +103,12 @@ class GlScene {
                      const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
                      MarkerMesh* mesh) const;
   void DrawMarkerMesh(const MarkerMesh& mesh) const;
+  // Photo pixel -> undistorted ray, per camera, made at its first CoverMarkers.
+  const markers::UndistortionGrid& GridFor(const camera::CameraModel& camera);
+  // CoverMarkers for `markers` in the frame T_world_frame, reading the depth of `target`.
+  void CoverMarkersOf(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame,
+                      const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
+                      const Target& target, cv::Mat& photo);
   void DrawBody(const RenderBody& body);
   void BuildStaticScene();
   // Whether the arena hides its exterior list from a camera at `camera` (world frame).
@@ -108,7 +127,8 @@ class GlScene {
   unsigned nearest_mipmap_sampler_ = 0;
   std::vector<unsigned> textures_;
   std::vector<UnbakedPatch> unbaked_;
-  MarkerMesh marker_mesh_;      // the current view's
+  MarkerMesh marker_mesh_;  // the current view's
+  std::vector<markers::UndistortionGrid> grids_;
   unsigned static_list_ = 0;    // floor, inner faces of the walls, boxes
   unsigned exterior_list_ = 0;  // wall tops and outer sides, the floor beyond the walls
 };

@@ -127,7 +127,15 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
     if (area > kMostOfThePhoto * camera.width * camera.height) regions.reset();
   }
   cv::Mat image;
-  if (!regions) {
+  if (ss == 1 && impl_->options.multisamples == 1) {
+    // The markers' pixels near their edges are set below from their outline, which the warp's
+    // bilinear reads of this view would blur; the floor and walls read their textures as the
+    // view of the 2x2 default's regions does, from the nearest mipmap level.
+    image = setup.warp->Apply(impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies, {},
+                                                  GlScene::Filtering::kNearestMipmap),
+                              border);
+    impl_->scene.CoverMarkers(T_world_camera, *setup.warp, bodies, image);
+  } else if (!regions) {
     image =
         setup.warp->Apply(impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies), border);
     if (ss > 1) {

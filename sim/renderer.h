@@ -24,9 +24,10 @@ struct RendererOptions {
   // Anti-aliasing: supersampling draws the scene at this multiple of the image size along each
   // axis (1..4) and area-averages it, which filters the textures as well as the geometric edges
   // (walls, boxes, the markers' polygons); OpenGL multisampling (1 = off, 4 samples per pixel)
-  // smooths the geometric edges only. At one sample a frontal marker off to one side reads 2.5
-  // degrees turned (RendererTest.DetectedFacingOfAFrontalMarkerOffCentreIsTrue); at 2x2 it reads
-  // true.
+  // smooths the geometric edges only. At one sample without multisampling the pixels wholly on a
+  // marker's paper and ink near its edges are set to their share of ink, computed through the
+  // lens (GlScene::CoverMarkers): drawn and warped, a frontal marker off to one side read 2.5
+  // degrees turned (RendererTest.DetectedFacingOfAFrontalMarkerOffCentreIsTrue).
   int supersampling = 2;
   // Supersampling only where markers are (sim/marker_regions.h: each marker facing the camera,
   // its quiet zone and a few pixels more; the whole photo when they cover most of it), the rest

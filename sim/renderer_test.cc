@@ -30,17 +30,28 @@ RendererOptions TestOptions() {
   return options;
 }
 
-class RendererTest : public ::testing::Test {
+// The marker tests at 2x2 supersampling around the markers (the default) and at one sample per
+// pixel, where the markers' pixels are their coverage through the lens (GlScene::CoverMarkers).
+class RendererTest : public ::testing::TestWithParam<int> {
  protected:
-  static void SetUpTestSuite() {
-    world_ = new World(LoadWorld(kArena));
-    RendererOptions options = TestOptions();
-    options.noise_sigma = 0.0;  // edges measured without noise; noise has its own test
-    renderer_ = new Renderer(*world_, options);
-  }
+  static void SetUpTestSuite() { world_ = new World(LoadWorld(kArena)); }
   static void TearDownTestSuite() {
-    delete renderer_;
+    for (Renderer*& renderer : renderers_) {
+      delete renderer;
+      renderer = nullptr;
+    }
     delete world_;
+  }
+  // The renderer of this test's supersampling, made at its first test.
+  static Renderer& TheRenderer() {
+    Renderer*& renderer = renderers_[GetParam()];
+    if (!renderer) {
+      RendererOptions options = TestOptions();
+      options.supersampling = GetParam();
+      options.noise_sigma = 0.0;  // edges measured without noise; noise has its own test
+      renderer = new Renderer(*world_, options);
+    }
+    return *renderer;
   }
   static const PlacedMarker& Marker(const std::string& name) {
     for (const auto& m : world_->markers) {
@@ -50,11 +61,11 @@ class RendererTest : public ::testing::Test {
     return world_->markers.front();
   }
   static World* world_;
-  static Renderer* renderer_;
+  static Renderer* renderers_[3];  // by supersampling, 1 and 2
 };
 
 World* RendererTest::world_ = nullptr;
-Renderer* RendererTest::renderer_ = nullptr;
+Renderer* RendererTest::renderers_[3] = {};
 
 struct EdgeFit {
   double mean_px = 0.0;  // signed mean of measured minus predicted edge position
@@ -121,7 +132,7 @@ EdgeFit FitSquareEdges(const cv::Mat& image, const camera::CameraModel& camera,
   return fit;
 }
 
-TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
+TEST_P(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const CameraMountModel mount = Mount();
   struct View {
@@ -137,7 +148,7 @@ TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
   std::mt19937_64 rng(1);
   for (const View& view : views) {
     const Eigen::Isometry3d T_world_camera = CameraPoseInWorld(view.base, view.pan, mount, 0.1);
-    const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+    const cv::Mat image = TheRenderer().RenderCamera(T_world_camera, camera, rng);
     ASSERT_EQ(image.type(), CV_8UC1);
     ASSERT_EQ(image.size(), cv::Size(640, 480));
     const PlacedMarker& marker = Marker(view.marker);
@@ -155,7 +166,7 @@ TEST_F(RendererTest, MarkerEdgesLandWhereTheCameraModelProjectsThem) {
 // read 2.7 to 3.2 degrees turned (opposite ways on the two sides) when the renderer resampled the
 // lens distortion after averaging its supersamples and the detector placed each edge at the
 // mid-grey crossing of interpolated samples: both lean edges toward pixel centres.
-TEST_F(RendererTest, DetectedFacingOfAFrontalMarkerOffCentreIsTrue) {
+TEST_P(RendererTest, DetectedFacingOfAFrontalMarkerOffCentreIsTrue) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const PlacedMarker& p6 = Marker("P6");
   const Eigen::Vector3d outward = -p6.T_world_marker.linear().col(2);
@@ -168,7 +179,7 @@ TEST_F(RendererTest, DetectedFacingOfAFrontalMarkerOffCentreIsTrue) {
     T_world_camera.linear().col(1) = -Eigen::Vector3d::UnitZ();  // image down is world down
     T_world_camera.linear().col(0) = -Eigen::Vector3d::UnitZ().cross(forward);
     T_world_camera.translation() = p6.T_world_marker.translation() + 1.0 * outward;
-    const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+    const cv::Mat image = TheRenderer().RenderCamera(T_world_camera, camera, rng);
     const auto detections =
         markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions());
     const Eigen::Isometry3d truth = T_world_camera.inverse() * p6.T_world_marker;
@@ -192,11 +203,11 @@ TEST_F(RendererTest, DetectedFacingOfAFrontalMarkerOffCentreIsTrue) {
   }
 }
 
-TEST_F(RendererTest, MarkersReadBlackOnWhite) {
+TEST_P(RendererTest, MarkersReadBlackOnWhite) {
   const camera::CameraModel camera = camera::ThesisCamera();
   const Eigen::Isometry3d T_world_camera = CameraPoseInWorld({1.45, 0.3, 0.0}, 0.0, Mount());
   std::mt19937_64 rng(1);
-  const cv::Mat image = renderer_->RenderCamera(T_world_camera, camera, rng);
+  const cv::Mat image = TheRenderer().RenderCamera(T_world_camera, camera, rng);
   const PlacedMarker& p3 = Marker("P3");
   auto grey_at = [&](const Eigen::Vector3d& p_marker) {
     const Eigen::Vector2d px =
@@ -210,7 +221,7 @@ TEST_F(RendererTest, MarkersReadBlackOnWhite) {
   EXPECT_GT(grey_at({0, -h - p3.quiet_zone_m / 2, 0}), grey_at({0, -h - 0.06, 0}));  // vs wood
 }
 
-TEST_F(RendererTest, BodyMarkerSeenFromAbove) {
+TEST_P(RendererTest, BodyMarkerSeenFromAbove) {
   // The characterisation set-up: a camera 1 m above the floor looking straight down, the robot
   // below it with marker 1 on its back.
   const camera::CameraModel camera = camera::ThesisCamera();
@@ -226,8 +237,8 @@ TEST_F(RendererTest, BodyMarkerSeenFromAbove) {
   back.T_world_marker.translation() = Eigen::Vector3d(0, 0, robot.size_m.z());
   robot.markers.push_back(back);
   std::mt19937_64 rng(1);
-  const cv::Mat image =
-      renderer_->RenderCamera(T_world_camera, camera, rng, std::span<const RenderBody>(&robot, 1));
+  const cv::Mat image = TheRenderer().RenderCamera(T_world_camera, camera, rng,
+                                                   std::span<const RenderBody>(&robot, 1));
   const EdgeFit fit = FitSquareEdges(
       image, camera, T_world_camera.inverse() * robot.T_world_body * back.T_world_marker,
       back.side_m);
@@ -235,6 +246,13 @@ TEST_F(RendererTest, BodyMarkerSeenFromAbove) {
   EXPECT_LT(std::abs(fit.mean_px), 0.1);
   EXPECT_LT(fit.max_abs_px, 0.3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Supersampling, RendererTest, ::testing::Values(2, 1),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           return param.param == 1 ? std::string("OneSample")
+                                                   : std::to_string(param.param) + "x" +
+                                                         std::to_string(param.param);
+                         });
 
 std::uint64_t Fnv1a(const cv::Mat& image) {
   std::uint64_t hash = 14695981039346656037ull;
