@@ -1,7 +1,7 @@
 // CPU time per rendered photo: the robot camera's 640x480 view of the thesis arena with the
 // thesis lens's distortion, blur, vignetting and noise (the defaults), from poses all around the
 // arena, per renderer configuration; the post-processing stages alone; and the one-off set-up
-// (OSMesa context, marker textures, the first photo's texture baking, shader compilation and
+// (OSMesa context, the first photo's texture baking, shader compilation and
 // distortion maps). Process CPU time, so llvmpipe's threads would be counted if it had any (the
 // renderer runs it in the calling thread unless LP_NUM_THREADS says otherwise); on one core:
 //     taskset -c 0 build/release/bench/render_bench
