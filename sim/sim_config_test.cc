@@ -2,12 +2,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/io/input_error.h"
+#include "tests/support/scratch_dir.h"
 
 namespace otslam::sim {
 namespace {
@@ -16,9 +16,7 @@ using ::testing::HasSubstr;
 
 // A scenario file in a temporary folder, pointing at the repository's world and robot.
 std::filesystem::path WriteScenario(const std::string& name, const std::string& sim_section) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("otslam_sim_config_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path& dir = testing::ProcessScratchDir("otslam_sim_config_test");
   const auto file = dir / name;
   std::ofstream(file) << "mission: {whatever: the mission reads this}\nsim:\n" << sim_section;
   return file;

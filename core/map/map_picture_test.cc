@@ -8,6 +8,7 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <vector>
 
 #include "core/map/synthetic_scene.h"
 #include "core/optimise/optimise.h"
@@ -44,10 +45,16 @@ class MapPicture : public ::testing::Test {
     }
     overlay.true_trajectory = scene.true_robot;
   }
-  std::filesystem::path Out(const std::string& name) {
-    return std::filesystem::path(::testing::TempDir()) /
-           ("otslam_" + std::to_string(getpid()) + "_" + name);
+  // Kept for a person to look at when the test fails.
+  void TearDown() override {
+    if (HasFailure()) return;
+    for (const std::filesystem::path& file : written) std::filesystem::remove(file);
   }
+  std::filesystem::path Out(const std::string& name) {
+    return written.emplace_back(std::filesystem::path(::testing::TempDir()) /
+                                ("otslam_" + std::to_string(getpid()) + "_" + name));
+  }
+  std::vector<std::filesystem::path> written;
   SyntheticScene scene;
   PictureOverlay overlay;
 };

@@ -2,9 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
+
+#include "tests/support/scratch_dir.h"
 
 namespace otslam::mission {
 namespace {
@@ -12,9 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::filesystem::path Write(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("otslam_scenario_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path& dir = testing::ProcessScratchDir("otslam_scenario");
   std::ofstream(dir / name) << text;
   return dir / name;
 }

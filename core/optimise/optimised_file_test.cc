@@ -20,6 +20,7 @@ TEST(OptimisedFile, HoldsTheResultAndReadsBack) {
   SaveOptimisedMap(file, result, built);
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in);
+  std::filesystem::remove(file);
   EXPECT_EQ(j["format"], "otslam-optimised-map");
   EXPECT_EQ(j["format_version"], kOptimisedMapFormatVersion);
   EXPECT_EQ(j["method"], "joint");
