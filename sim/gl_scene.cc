@@ -644,6 +644,65 @@ struct Clipped {
   }
 };
 
+// The square's sides' outward normals (each side at distance h from the centre).
+constexpr double kSquareSides[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+
+// An edge of the triangle: the inside is n . m <= offset.
+struct HalfPlane {
+  Eigen::Vector2d n;
+  double offset;
+};
+
+// The share of ink in a pixel's box on the marker: centre m, half-sides half_u and half_v, which
+// reach reach_x and reach_y along the marker's axes (marker metres); ink is the square of half-side
+// h less the triangle within it.
+double InkShare(const Eigen::Vector2d& m, const Eigen::Vector2d& half_u,
+                const Eigen::Vector2d& half_v, double reach_x, double reach_y, double h,
+                const HalfPlane (&triangle)[3]) {
+  // How far the box reaches across a line with normal n.
+  auto reach = [&](const Eigen::Vector2d& n) {
+    return std::abs(n.dot(half_u)) + std::abs(n.dot(half_v));
+  };
+  // Whether the box lies wholly inside (1), outside (0) or across (-1) the square and the
+  // triangle.
+  const double out_x = std::abs(m.x()) - h, out_y = std::abs(m.y()) - h;
+  const int in_square = out_x >= reach_x || out_y >= reach_y     ? 0
+                        : out_x <= -reach_x && out_y <= -reach_y ? 1
+                                                                 : -1;
+  int in_triangle = in_square == 0 ? 0 : 1;
+  for (int k = 0; k < 3 && in_triangle != 0; ++k) {
+    const double d = triangle[k].n.dot(m) - triangle[k].offset, r = reach(triangle[k].n);
+    if (d >= r) {
+      in_triangle = 0;
+    } else if (d > -r) {
+      in_triangle = -1;
+    }
+  }
+  if (in_square != -1 && in_triangle != -1) return in_square == 1 && in_triangle == 0 ? 1.0 : 0.0;
+  // The exact share of the box: ink is the square less the triangle within it.
+  Clipped footprint;
+  footprint.n = 4;
+  footprint.corner[0] = m - half_u - half_v;
+  footprint.corner[1] = m + half_u - half_v;
+  footprint.corner[2] = m + half_u + half_v;
+  footprint.corner[3] = m - half_u + half_v;
+  const double area = footprint.Area();
+  double square = area, inside_triangle = 0.0;
+  if (in_square == -1) {
+    Clipped c = footprint;
+    for (int k = 0; k < 4 && c.n > 0; ++k) {
+      c = c.Inside(Eigen::Vector2d(kSquareSides[k][0], kSquareSides[k][1]), h);
+    }
+    square = c.Area();
+  }
+  if (in_triangle != 0) {
+    Clipped c = footprint;
+    for (int k = 0; k < 3 && c.n > 0; ++k) c = c.Inside(triangle[k].n, triangle[k].offset);
+    inside_triangle = c.Area();
+  }
+  return std::clamp((square - inside_triangle) / area, 0.0, 1.0);
+}
+
 }  // namespace
 
 const markers::UndistortionGrid& GlScene::GridFor(const camera::CameraModel& camera) {
@@ -754,13 +813,7 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
       paper[k] = Shade(Eigen::Vector3d::Constant(kPaperAlbedo), p, normal).cwiseMin(1.0);
       ink[k] = Shade(Eigen::Vector3d::Constant(kInkAlbedo), p, normal).cwiseMin(1.0);
     }
-    // The square's sides' outward normals (each side at distance h from the centre) and the
-    // triangle's edges as half-planes n . m <= offset.
-    const Eigen::Vector2d sides[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-    struct HalfPlane {
-      Eigen::Vector2d n;
-      double offset;
-    } triangle[3];
+    HalfPlane triangle[3];
     for (int k = 0; k < 3; ++k) {
       triangle[k] = {outline.triangle_normal[k],
                      outline.triangle_normal[k].dot(outline.triangle[k])};
@@ -816,8 +869,8 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
         const double metres_per_px = 2 * std::hypot(n.dot(half_u), n.dot(half_v));
         return std::abs(n.dot(m) - offset) > kNearEdgePx * metres_per_px;
       };
-      for (const Eigen::Vector2d& n : sides) {
-        if (!far_from(n, h)) return true;
+      for (const auto& n : kSquareSides) {
+        if (!far_from(Eigen::Vector2d(n[0], n[1]), h)) return true;
       }
       for (const HalfPlane& edge : triangle) {
         if (!far_from(edge.n, edge.offset)) return true;
@@ -835,10 +888,6 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
             Eigen::Vector2d m, half_u, half_v;
             if (!footprint_at(u, v, &x0, &y0, &m, &half_u, &half_v)) continue;
             if (std::max(std::abs(m.x()), std::abs(m.y())) >= q) continue;
-            // How far the box reaches across a line with normal n.
-            auto reach = [&](const Eigen::Vector2d& n) {
-              return std::abs(n.dot(half_u)) + std::abs(n.dot(half_v));
-            };
             const double reach_x = std::abs(half_u.x()) + std::abs(half_v.x());
             const double reach_y = std::abs(half_u.y()) + std::abs(half_v.y());
             // Only pixels wholly on the paper and ink: the quiet zone's outer edge stays as drawn.
@@ -847,46 +896,7 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
                 !shows_marker(x0 + 1, y0 + 1)) {
               continue;
             }
-            // Whether the box lies wholly inside (1), outside (0) or across (-1) the square and the
-            // triangle.
-            const double out_x = std::abs(m.x()) - h, out_y = std::abs(m.y()) - h;
-            const int in_square = out_x >= reach_x || out_y >= reach_y     ? 0
-                                  : out_x <= -reach_x && out_y <= -reach_y ? 1
-                                                                           : -1;
-            int in_triangle = in_square == 0 ? 0 : 1;
-            for (int k = 0; k < 3 && in_triangle != 0; ++k) {
-              const double d = triangle[k].n.dot(m) - triangle[k].offset, r = reach(triangle[k].n);
-              if (d >= r) {
-                in_triangle = 0;
-              } else if (d > -r) {
-                in_triangle = -1;
-              }
-            }
-            double ink_share = in_square == 1 && in_triangle == 0 ? 1.0 : 0.0;
-            if (in_square == -1 || in_triangle == -1) {
-              // The exact share of the box: ink is the square less the triangle within it.
-              Clipped footprint;
-              footprint.n = 4;
-              footprint.corner[0] = m - half_u - half_v;
-              footprint.corner[1] = m + half_u - half_v;
-              footprint.corner[2] = m + half_u + half_v;
-              footprint.corner[3] = m - half_u + half_v;
-              const double area = footprint.Area();
-              double square = area, inside_triangle = 0.0;
-              if (in_square == -1) {
-                Clipped c = footprint;
-                for (int k = 0; k < 4 && c.n > 0; ++k) c = c.Inside(sides[k], h);
-                square = c.Area();
-              }
-              if (in_triangle != 0) {
-                Clipped c = footprint;
-                for (int k = 0; k < 3 && c.n > 0; ++k) {
-                  c = c.Inside(triangle[k].n, triangle[k].offset);
-                }
-                inside_triangle = c.Area();
-              }
-              ink_share = std::clamp((square - inside_triangle) / area, 0.0, 1.0);
-            }
+            const double ink_share = InkShare(m, half_u, half_v, reach_x, reach_y, h, triangle);
             const double s = (m.x() / q + 1) / 2, t = (m.y() / q + 1) / 2;
             const double weight[4] = {(1 - s) * (1 - t), s * (1 - t), (1 - s) * t, s * t};
             for (int c = 0; c < channels; ++c) {

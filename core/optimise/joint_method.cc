@@ -365,23 +365,22 @@ OptimisedMap OptimiseJoint(const map::MarkerMap& map, const camera::CameraModel&
     // contradict are the ones it explains badly (L-room, seed 10: the origin re-seen from 3.6 m
     // taken for the wall marker 42 cm from it held the loop open, and leaving out every view
     // over 3 px at once dropped the near, clear views that close it).
-    std::vector<View> kept = views;
-    std::vector<bool> unexplained(views.size(), false);
+    auto ambiguous = [&](const View& v) {
+      return v.observation->ambiguity > options.outlier_ambiguous_above;
+    };
+    std::vector<bool> unexplained(views.size());
     bool ambiguous_unexplained = false;
     for (size_t i = 0; i < views.size(); ++i) {
       unexplained[i] =
           ReprojectionRms({views[i]}, camera, points, camera_from_marker) > options.outlier_px;
-      if (unexplained[i] && views[i].observation->ambiguity > options.outlier_ambiguous_above) {
-        ambiguous_unexplained = true;
-      }
+      ambiguous_unexplained = ambiguous_unexplained || (unexplained[i] && ambiguous(views[i]));
     }
     int& rounds = ambiguous_unexplained ? ambiguous_removals : removals;
-    if (rounds < options.outlier_rounds) {
-      kept.clear();
-      for (size_t i = 0; i < views.size(); ++i) {
-        const bool ambiguous = views[i].observation->ambiguity > options.outlier_ambiguous_above;
-        if (!unexplained[i] || (ambiguous_unexplained && !ambiguous)) kept.push_back(views[i]);
-      }
+    std::vector<View> kept;
+    for (size_t i = 0; i < views.size(); ++i) {
+      const bool leave_out = rounds < options.outlier_rounds && unexplained[i] &&
+                             (ambiguous(views[i]) || !ambiguous_unexplained);
+      if (!leave_out) kept.push_back(views[i]);
     }
     if (kept.size() == views.size()) {
       if (with_odometry || !use_odometry) {
