@@ -15,14 +15,14 @@ otslam_warnings(otslam_sim)
 
 # World files and rendering.
 target_sources(otslam_sim PRIVATE world_loader.cc lighting.cc procedural_texture.cc camera_mount.cc
-                                  camera_warp.cc sensor_effects.cc gl_scene.cc top_down.cc
-                                  renderer.cc marker_regions.cc)
+                                  camera_warp.cc sensor_effects.cc gl_scene.cc mipmap.cc
+                                  top_down.cc renderer.cc marker_regions.cc)
 # The procedural textures run once per texel (a million for the thesis arena): optimised in
 # every configuration, or a debug build's first photo takes over a second.
 set_source_files_properties(procedural_texture.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc marker_regions_test.cc
-            LINK otslam_sim)
+            mipmap_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc

@@ -2,7 +2,7 @@
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
-// osmesa.h brings GL/gl.h; glext.h declares glGenerateMipmap and the framebuffer calls.
+// osmesa.h brings GL/gl.h; glext.h declares the sampler and framebuffer calls.
 #include <GL/glext.h>
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include "core/markers/marker_model.h"
 #include "sim/lighting.h"
 #include "sim/marker_regions.h"
+#include "sim/mipmap.h"
 #include "sim/procedural_texture.h"
 
 namespace otslam::sim {
@@ -187,18 +188,20 @@ namespace {
 // Fills texture `id` with an 8-bit grey (luminance: a quarter of RGBA's bytes) or RGB image,
 // mipmapped (trilinear). Stored as RGBA, llvmpipe runs a sixth fewer instructions per photo under
 // valgrind (its AVX2 code) but takes the same CPU time here (AVX-512), and the set-up takes longer.
+// The levels below the base are made here (sim/mipmap.h): glGenerateMipmap compiled llvmpipe's
+// blit shaders at the first upload.
 void UploadTexture(unsigned id, const cv::Mat& image) {
   assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
-  assert(image.isContinuous());
   glBindTexture(GL_TEXTURE_2D, id);
-  if (image.channels() == 1) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, image.cols, image.rows, 0, GL_LUMINANCE,
-                 GL_UNSIGNED_BYTE, image.data);
-  } else {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 image.data);
-  }
-  glGenerateMipmap(GL_TEXTURE_2D);
+  const bool grey = image.channels() == 1;
+  auto upload = [&](int level, const cv::Mat& texels) {
+    assert(texels.isContinuous());
+    glTexImage2D(GL_TEXTURE_2D, level, grey ? GL_LUMINANCE8 : GL_RGB8, texels.cols, texels.rows, 0,
+                 grey ? GL_LUMINANCE : GL_RGB, GL_UNSIGNED_BYTE, texels.data);
+  };
+  upload(0, image);
+  const std::vector<cv::Mat> levels = MipmapLevels(image);
+  for (size_t k = 0; k < levels.size(); ++k) upload(static_cast<int>(k + 1), levels[k]);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
