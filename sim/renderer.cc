@@ -152,13 +152,16 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
       fine_regions.emplace_back(r.x * ss, r.y * ss, r.width * ss, r.height * ss);
       pinhole_regions.push_back(setup.warp->PinholeRectFor(fine_regions.back()));
     }
-    const cv::Mat& fine =
-        impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies, pinhole_regions);
-    cv::Mat fine_region;
-    for (size_t k = 0; k < regions->size(); ++k) {
-      setup.warp->ApplyRegion(fine, fine_regions[k], border, fine_region);
-      cv::Mat photo_region = image((*regions)[k]);
-      cv::resize(fine_region, photo_region, photo_region.size(), 0, 0, cv::INTER_AREA);
+    // No marker in view, nothing to draw again (the scene reads no regions as the whole view).
+    if (!regions->empty()) {
+      const cv::Mat& fine =
+          impl_->scene.Render(T_world_camera, setup.warp->pinhole, bodies, pinhole_regions);
+      cv::Mat fine_region;
+      for (size_t k = 0; k < regions->size(); ++k) {
+        setup.warp->ApplyRegion(fine, fine_regions[k], border, fine_region);
+        cv::Mat photo_region = image((*regions)[k]);
+        cv::resize(fine_region, photo_region, photo_region.size(), 0, 0, cv::INTER_AREA);
+      }
     }
   }
   setup.effects.Apply(image, rng);
