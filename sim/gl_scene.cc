@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "core/markers/edge_lines.h"
 #include "core/markers/marker_model.h"
 #include "sim/lighting.h"
 #include "sim/marker_regions.h"
@@ -644,6 +645,18 @@ struct Clipped {
   }
 };
 
+// CoverMarkers works on tiles of the photo this many pixels a side, each row of one at once.
+constexpr int kTile = 8;
+using Lanes = Eigen::Array<double, kTile, 1>;
+
+// A pixel's footprint on a marker (see CoverMarkersOf): w > 0 where its ray meets the marker's
+// plane, its point (mx, my) there and its box's half-sides (half_ux, half_uy), (half_vx,
+// half_vy), marker metres; for one pixel or a row of a tile.
+template <typename T>
+struct Footprint {
+  T w, mx, my, half_ux, half_uy, half_vx, half_vy;
+};
+
 // The square's sides' outward normals (each side at distance h from the centre).
 constexpr double kSquareSides[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
 
@@ -653,33 +666,13 @@ struct HalfPlane {
   double offset;
 };
 
-// The share of ink in a pixel's box on the marker: centre m, half-sides half_u and half_v, which
-// reach reach_x and reach_y along the marker's axes (marker metres); ink is the square of half-side
-// h less the triangle within it.
-double InkShare(const Eigen::Vector2d& m, const Eigen::Vector2d& half_u,
-                const Eigen::Vector2d& half_v, double reach_x, double reach_y, double h,
-                const HalfPlane (&triangle)[3]) {
-  // How far the box reaches across a line with normal n.
-  auto reach = [&](const Eigen::Vector2d& n) {
-    return std::abs(n.dot(half_u)) + std::abs(n.dot(half_v));
-  };
-  // Whether the box lies wholly inside (1), outside (0) or across (-1) the square and the
-  // triangle.
-  const double out_x = std::abs(m.x()) - h, out_y = std::abs(m.y()) - h;
-  const int in_square = out_x >= reach_x || out_y >= reach_y     ? 0
-                        : out_x <= -reach_x && out_y <= -reach_y ? 1
-                                                                 : -1;
-  int in_triangle = in_square == 0 ? 0 : 1;
-  for (int k = 0; k < 3 && in_triangle != 0; ++k) {
-    const double d = triangle[k].n.dot(m) - triangle[k].offset, r = reach(triangle[k].n);
-    if (d >= r) {
-      in_triangle = 0;
-    } else if (d > -r) {
-      in_triangle = -1;
-    }
-  }
-  if (in_square != -1 && in_triangle != -1) return in_square == 1 && in_triangle == 0 ? 1.0 : 0.0;
-  // The exact share of the box: ink is the square less the triangle within it.
+// The share of ink in a pixel's box on the marker that lies across the square's edges
+// (`across_square`) or the triangle's (`across_triangle`), else wholly inside them: centre m,
+// half-sides half_u and half_v (marker metres); ink is the square of half-side h less the triangle
+// within it.
+double ClippedInkShare(const Eigen::Vector2d& m, const Eigen::Vector2d& half_u,
+                       const Eigen::Vector2d& half_v, bool across_square, bool across_triangle,
+                       double h, const HalfPlane (&triangle)[3]) {
   Clipped footprint;
   footprint.n = 4;
   footprint.corner[0] = m - half_u - half_v;
@@ -688,14 +681,14 @@ double InkShare(const Eigen::Vector2d& m, const Eigen::Vector2d& half_u,
   footprint.corner[3] = m - half_u + half_v;
   const double area = footprint.Area();
   double square = area, inside_triangle = 0.0;
-  if (in_square == -1) {
+  if (across_square) {
     Clipped c = footprint;
     for (int k = 0; k < 4 && c.n > 0; ++k) {
       c = c.Inside(Eigen::Vector2d(kSquareSides[k][0], kSquareSides[k][1]), h);
     }
     square = c.Area();
   }
-  if (in_triangle != 0) {
+  if (across_triangle) {
     Clipped c = footprint;
     for (int k = 0; k < 3 && c.n > 0; ++k) c = c.Inside(triangle[k].n, triangle[k].offset);
     inside_triangle = c.Area();
@@ -705,12 +698,27 @@ double InkShare(const Eigen::Vector2d& m, const Eigen::Vector2d& half_u,
 
 }  // namespace
 
-const markers::UndistortionGrid& GlScene::GridFor(const camera::CameraModel& camera) {
-  for (const markers::UndistortionGrid& grid : grids_) {
-    if (SameCamera(grid.camera(), camera)) return grid;
+const cv::Mat& GlScene::PinholePointsFor(const CameraWarp& warp) {
+  const camera::CameraModel& camera = warp.camera;
+  for (const PinholePoints& p : pinhole_points_) {
+    if (SameCamera(p.camera, camera)) return p.points;
   }
-  // Every 4 pixels (grids of 1 and 2 pixels gave the same render_bench --accuracy figures).
-  return grids_.emplace_back(camera, 4);
+  cv::Mat points(camera.height, camera.width, CV_64FC2);
+  const bool has_map = !warp.map1.empty();
+  const markers::UndistortionGrid grid(camera, 4);
+  for (int v = 0; v < camera.height; ++v) {
+    cv::Vec2d* row = points.ptr<cv::Vec2d>(v);
+    for (int u = 0; u < camera.width; ++u) {
+      if (!has_map) {
+        row[u] = {static_cast<double>(u), static_cast<double>(v)};
+        continue;
+      }
+      const Eigen::Vector2d ray = grid.Lookup(Eigen::Vector2d(u, v));
+      row[u] = {warp.pinhole.fx * ray.x() + warp.pinhole.cx,
+                warp.pinhole.fy * ray.y() + warp.pinhole.cy};
+    }
+  }
+  return pinhole_points_.emplace_back(camera, std::move(points)).points;
 }
 
 void GlScene::CoverMarkers(const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
@@ -733,7 +741,7 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
   const camera::CameraModel& pinhole = warp.pinhole;
   const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
   cv::Mat depth;
-  const markers::UndistortionGrid& grid = GridFor(camera);
+  const cv::Mat& pinhole_points = PinholePointsFor(warp);
   for (const PlacedMarker& marker : markers) {
     const Eigen::Isometry3d T_world_marker = T_world_frame * marker.T_world_marker;
     const Eigen::Vector3d normal = -T_world_marker.linear().col(2);  // out of its surface
@@ -798,10 +806,18 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
     glReadPixels(reads.x, reads.y, reads.width, reads.height, GL_DEPTH_COMPONENT, GL_FLOAT,
                  depth.ptr());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    auto shows_marker = [&](int x, int y) {
-      const int c = std::clamp(x - reads.x, 0, reads.width - 1);
-      const int r = std::clamp(y - reads.y, 0, reads.height - 1);
-      return depth.at<float>(r, c) >= d0 + dx * x + dy * y - tolerance;
+    // Whether the view shows the marker at the four pixels from (x0, y0) that the warp reads.
+    auto shows_marker = [&](int x0, int y0) {
+      for (int y = y0; y <= y0 + 1; ++y) {
+        const float* row = depth.ptr<float>(std::clamp(y - reads.y, 0, reads.height - 1));
+        for (int x = x0; x <= x0 + 1; ++x) {
+          if (!(row[std::clamp(x - reads.x, 0, reads.width - 1)] >=
+                d0 + dx * x + dy * y - tolerance)) {
+            return false;
+          }
+        }
+      }
+      return true;
     };
 
     // Paper's and ink's shade at the quiet zone's corners, interpolated across the marker as the
@@ -823,48 +839,33 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
                  h12 = H(1, 2), h20 = H(2, 0), h21 = H(2, 1), h22 = H(2, 2);
     const double h = outline.h;
     const int channels = photo.channels();
-    // Pixel (u, v): where the warp reads it in the view (its ray, not the maps' 1/32 px), the
-    // first of the view's pixels it reads (x0, y0), its point on the marker and its box there,
-    // half-sides half_u and half_v (marker metres) from the view's Jacobian at the point and the
-    // lens's at the centre. False when the ray misses the marker's plane.
-    auto footprint_at = [&](int u, int v, int* x0, int* y0, Eigen::Vector2d* m,
-                            Eigen::Vector2d* half_u, Eigen::Vector2d* half_v) {
-      double x = u, y = v;
-      *x0 = u;
-      *y0 = v;
-      if (has_map) {
-        const Eigen::Vector2d ray = grid.Lookup(Eigen::Vector2d(u, v));
-        x = pinhole.fx * ray.x() + pinhole.cx;
-        y = pinhole.fy * ray.y() + pinhole.cy;
-        const cv::Vec2s& first = warp.map1.at<cv::Vec2s>(v, u);
-        *x0 = first[0];
-        *y0 = first[1];
-      }
-      const double w = h20 * x + h21 * y + h22;
-      if (!(w > 0.0)) return false;
-      *m = Eigen::Vector2d((h00 * x + h01 * y + h02) / w, (h10 * x + h11 * y + h12) / w);
-      const double a00 = (h00 - m->x() * h20) / w, a01 = (h01 - m->x() * h21) / w;
-      const double a10 = (h10 - m->y() * h20) / w, a11 = (h11 - m->y() * h21) / w;
-      *half_u = Eigen::Vector2d(a00 * lens(0, 0) + a01 * lens(1, 0),
-                                a10 * lens(0, 0) + a11 * lens(1, 0)) /
-                2;
-      *half_v = Eigen::Vector2d(a00 * lens(0, 1) + a01 * lens(1, 1),
-                                a10 * lens(0, 1) + a11 * lens(1, 1)) /
-                2;
-      return true;
+    // Where the warp reads a pixel in the view, (x, y) (its ray, not the maps' 1/32 px): its
+    // point on the marker and its box there, half-sides half_u and half_v (marker metres) from
+    // the view's Jacobian at the point and the lens's at the centre. For one pixel (double) or a
+    // row of a tile (Lanes), each lane by the same operations as one pixel.
+    auto footprint = [&]<typename T>(const T& x, const T& y, Footprint<T>* f) {
+      f->w = h20 * x + h21 * y + h22;
+      f->mx = (h00 * x + h01 * y + h02) / f->w;
+      f->my = (h10 * x + h11 * y + h12) / f->w;
+      const T a00 = (h00 - f->mx * h20) / f->w, a01 = (h01 - f->mx * h21) / f->w;
+      const T a10 = (h10 - f->my * h20) / f->w, a11 = (h11 - f->my * h21) / f->w;
+      f->half_ux = (a00 * lens(0, 0) + a01 * lens(1, 0)) / 2;
+      f->half_uy = (a10 * lens(0, 0) + a11 * lens(1, 0)) / 2;
+      f->half_vx = (a00 * lens(0, 1) + a01 * lens(1, 1)) / 2;
+      f->half_vy = (a10 * lens(0, 1) + a11 * lens(1, 1)) / 2;
     };
     // The view's pixels farther than a few pixels from every edge of the square and the triangle
     // are plain paper or ink, which its warp reads well: tiles of the photo that hold no pixel
     // nearer are left as they are (a marker's pixels are mostly such).
-    constexpr int kTile = 8;
     constexpr double kNearEdgePx = 9.0;  // the tile's half-diagonal, the box, the view's ramp
     auto near_an_edge = [&](const cv::Rect& tile) {
-      int x0, y0;
-      Eigen::Vector2d m, half_u, half_v;
-      if (!footprint_at(tile.x + tile.width / 2, tile.y + tile.height / 2, &x0, &y0, &m, &half_u,
-                        &half_v)) {
-        return true;
-      }
+      const cv::Vec2d& middle =
+          pinhole_points.at<cv::Vec2d>(tile.y + tile.height / 2, tile.x + tile.width / 2);
+      Footprint<double> f;
+      footprint(middle[0], middle[1], &f);
+      if (!(f.w > 0.0)) return true;  // the ray misses the marker's plane
+      const Eigen::Vector2d m(f.mx, f.my), half_u(f.half_ux, f.half_uy),
+          half_v(f.half_vx, f.half_vy);
       auto far_from = [&](const Eigen::Vector2d& n, double offset) {
         const double metres_per_px = 2 * std::hypot(n.dot(half_u), n.dot(half_v));
         return std::abs(n.dot(m) - offset) > kNearEdgePx * metres_per_px;
@@ -882,30 +883,73 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
         const cv::Rect tile = cv::Rect(tx, ty, kTile, kTile) & box;
         if (!near_an_edge(tile)) continue;
         for (int v = tile.y; v < tile.y + tile.height; ++v) {
-          std::uint8_t* out = photo.ptr<std::uint8_t>(v);
-          for (int u = tile.x; u < tile.x + tile.width; ++u) {
-            int x0, y0;
-            Eigen::Vector2d m, half_u, half_v;
-            if (!footprint_at(u, v, &x0, &y0, &m, &half_u, &half_v)) continue;
-            if (std::max(std::abs(m.x()), std::abs(m.y())) >= q) continue;
-            const double reach_x = std::abs(half_u.x()) + std::abs(half_v.x());
-            const double reach_y = std::abs(half_u.y()) + std::abs(half_v.y());
+          // The row's footprints at once (a short tile repeats its last pixel in the spare lanes).
+          const cv::Vec2d* points = pinhole_points.ptr<cv::Vec2d>(v) + tile.x;
+          Lanes x, y;
+          for (int i = 0; i < kTile; ++i) {
+            x[i] = points[std::min(i, tile.width - 1)][0];
+            y[i] = points[std::min(i, tile.width - 1)][1];
+          }
+          Footprint<Lanes> f;
+          footprint(x, y, &f);
+          const Lanes reach_x = f.half_ux.abs() + f.half_vx.abs();
+          const Lanes reach_y = f.half_uy.abs() + f.half_vy.abs();
+          // How far each box lies beyond each edge of the triangle (its point m) and reaches
+          // across it.
+          Lanes past[3], across[3];
+          for (int k = 0; k < 3; ++k) {
+            const Eigen::Vector2d& n = triangle[k].n;
+            past[k] = n.x() * f.mx + n.y() * f.my - triangle[k].offset;
+            across[k] = (n.x() * f.half_ux + n.y() * f.half_uy).abs() +
+                        (n.x() * f.half_vx + n.y() * f.half_vy).abs();
+          }
+          // The share of ink of each box that shows only the marker's paper and ink; -1 else.
+          Lanes ink_share = Lanes::Constant(-1.0);
+          const cv::Vec2s* first = has_map ? warp.map1.ptr<cv::Vec2s>(v) + tile.x : nullptr;
+          for (int i = 0; i < tile.width; ++i) {
+            if (!(f.w[i] > 0.0)) continue;  // the ray misses the marker's plane
+            const double ax = std::abs(f.mx[i]), ay = std::abs(f.my[i]);
+            if (std::max(ax, ay) >= q) continue;
             // Only pixels wholly on the paper and ink: the quiet zone's outer edge stays as drawn.
-            if (std::abs(m.x()) + reach_x > q || std::abs(m.y()) + reach_y > q) continue;
-            if (!shows_marker(x0, y0) || !shows_marker(x0 + 1, y0) || !shows_marker(x0, y0 + 1) ||
-                !shows_marker(x0 + 1, y0 + 1)) {
-              continue;
-            }
-            const double ink_share = InkShare(m, half_u, half_v, reach_x, reach_y, h, triangle);
-            const double s = (m.x() / q + 1) / 2, t = (m.y() / q + 1) / 2;
-            const double weight[4] = {(1 - s) * (1 - t), s * (1 - t), (1 - s) * t, s * t};
-            for (int c = 0; c < channels; ++c) {
-              const int rgb = channels == 1 ? 0 : 2 - c;  // the photo is BGR
-              double value = 0.0;
-              for (int k = 0; k < 4; ++k) {
-                value += weight[k] * ((1.0 - ink_share) * paper[k][rgb] + ink_share * ink[k][rgb]);
+            if (ax + reach_x[i] > q || ay + reach_y[i] > q) continue;
+            // The first of the view's pixels the warp reads.
+            const int x0 = first ? first[i][0] : tile.x + i, y0 = first ? first[i][1] : v;
+            if (!shows_marker(x0, y0)) continue;
+            // Whether the box lies wholly inside (1), outside (0) or across (-1) the square and
+            // the triangle: only boxes across an edge are clipped.
+            const double out_x = ax - h, out_y = ay - h;
+            const int in_square = out_x >= reach_x[i] || out_y >= reach_y[i]     ? 0
+                                  : out_x <= -reach_x[i] && out_y <= -reach_y[i] ? 1
+                                                                                 : -1;
+            int in_triangle = in_square == 0 ? 0 : 1;
+            for (int k = 0; k < 3 && in_triangle != 0; ++k) {
+              if (past[k][i] >= across[k][i]) {
+                in_triangle = 0;
+              } else if (past[k][i] > -across[k][i]) {
+                in_triangle = -1;
               }
-              out[channels * u + c] = cv::saturate_cast<std::uint8_t>(255.0 * value);
+            }
+            ink_share[i] = in_square != -1 && in_triangle != -1
+                               ? (in_square == 1 && in_triangle == 0 ? 1.0 : 0.0)
+                               : ClippedInkShare(Eigen::Vector2d(f.mx[i], f.my[i]),
+                                                 Eigen::Vector2d(f.half_ux[i], f.half_uy[i]),
+                                                 Eigen::Vector2d(f.half_vx[i], f.half_vy[i]),
+                                                 in_square == -1, in_triangle != 0, h, triangle);
+          }
+          // Paper and ink shaded as the view's vertices are, bilinearly across the quiet zone.
+          const Lanes s = (f.mx / q + 1) / 2, t = (f.my / q + 1) / 2;
+          const Lanes weight[4] = {(1 - s) * (1 - t), s * (1 - t), (1 - s) * t, s * t};
+          std::uint8_t* out = photo.ptr<std::uint8_t>(v) + channels * tile.x;
+          for (int c = 0; c < channels; ++c) {
+            const int rgb = channels == 1 ? 0 : 2 - c;  // the photo is BGR
+            Lanes value = Lanes::Zero();
+            for (int k = 0; k < 4; ++k) {
+              value += weight[k] * ((1.0 - ink_share) * paper[k][rgb] + ink_share * ink[k][rgb]);
+            }
+            for (int i = 0; i < tile.width; ++i) {
+              if (ink_share[i] >= 0.0) {
+                out[channels * i + c] = cv::saturate_cast<std::uint8_t>(255.0 * value[i]);
+              }
             }
           }
         }

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "core/camera/camera_model.h"
-#include "core/markers/edge_lines.h"
 #include "sim/camera_warp.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -103,8 +102,11 @@ class GlScene {
                      const Eigen::Isometry3d& T_world_camera, const camera::CameraModel& pinhole,
                      MarkerMesh* mesh) const;
   void DrawMarkerMesh(const MarkerMesh& mesh) const;
-  // Photo pixel -> undistorted ray, per camera, made at its first CoverMarkers.
-  const markers::UndistortionGrid& GridFor(const camera::CameraModel& camera);
+  // Where each photo pixel's ray lands in the warp's pinhole view (CV_64FC2, x and y), from an
+  // undistortion grid every 4 px (grids of 1 and 2 px gave the same render_bench --accuracy
+  // figures); per camera, made at its first CoverMarkers: looking the ray up in the grid at
+  // every pixel cost a fifth of CoverMarkers.
+  const cv::Mat& PinholePointsFor(const CameraWarp& warp);
   // CoverMarkers for `markers` in the frame T_world_frame, reading the depth of `target`.
   void CoverMarkersOf(std::span<const PlacedMarker> markers, const Eigen::Isometry3d& T_world_frame,
                       const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
@@ -128,7 +130,11 @@ class GlScene {
   std::vector<unsigned> textures_;
   std::vector<UnbakedPatch> unbaked_;
   MarkerMesh marker_mesh_;  // the current view's
-  std::vector<markers::UndistortionGrid> grids_;
+  struct PinholePoints {
+    camera::CameraModel camera;
+    cv::Mat points;
+  };
+  std::vector<PinholePoints> pinhole_points_;
   unsigned static_list_ = 0;    // floor, inner faces of the walls, boxes
   unsigned exterior_list_ = 0;  // wall tops and outer sides, the floor beyond the walls
 };
