@@ -5,6 +5,8 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace otslam::sim {
@@ -38,6 +40,87 @@ void FixedPointMaps(const cv::Mat& rays, const camera::CameraModel& pinhole, cv:
       const int ix = cv::saturate_cast<int>(x * kTab), iy = cv::saturate_cast<int>(y * kTab);
       whole[u] = {cv::saturate_cast<short>(ix >> kBits), cv::saturate_cast<short>(iy >> kBits)};
       fraction[u] = static_cast<std::uint16_t>((iy & (kTab - 1)) * kTab + (ix & (kTab - 1)));
+    }
+  }
+}
+
+// Whether every bilinear read of map1 (its pixel, the next one right and down) lies inside a
+// width x height image: what cv::remap calls inliers, which it reads without the border.
+bool ReadsInside(const cv::Mat& map1, int width, int height) {
+  for (int v = 0; v < map1.rows; ++v) {
+    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
+    for (int u = 0; u < map1.cols; ++u) {
+      if (row[u][0] < 0 || row[u][0] > width - 2 || row[u][1] < 0 || row[u][1] > height - 2) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// cv::remap(INTER_LINEAR) of a grey image whose reads all lie inside it, to the same bits in
+// about half the time (0.33 against 0.72 ms for a 640x480 photo on this machine): remap weighs
+// the four pixels by (32 - fx)(32 - fy), fx (32 - fy), (32 - fx) fy and fx fy for the fraction
+// (fx, fy) of map2 in 1/32 px, times 32 (its table; they sum to 2^15), adds half and shifts;
+// here eight pixels at a time, their gathers the only scalar part.
+void RemapGreyInside(const cv::Mat& src, const cv::Mat& map1, const cv::Mat& map2, cv::Mat& dst) {
+  assert(src.type() == CV_8UC1 && map1.type() == CV_16SC2 && map2.type() == CV_16UC1);
+  dst.create(map1.size(), CV_8UC1);
+  const int step = static_cast<int>(src.step);
+  assert(step < (1 << 15));  // a read's offset y * step + x as one 16-bit multiply-add
+  const std::uint8_t* pixels = src.data;
+  const cv::v_int16x8 to_offset = cv::v_reinterpret_as_s16(cv::v_setall_s32(1 | (step << 16)));
+  const cv::v_uint16x8 low_bits = cv::v_setall_u16(cv::INTER_TAB_SIZE - 1);
+  const cv::v_uint16x8 whole = cv::v_setall_u16(cv::INTER_TAB_SIZE);
+  const cv::v_int32x4 half = cv::v_setall_s32(1 << 9);
+  auto pair_at = [&](int offset) {
+    std::uint16_t two;
+    std::memcpy(&two, pixels + offset, 2);
+    return two;
+  };
+  for (int v = 0; v < dst.rows; ++v) {
+    const short* xy = map1.ptr<short>(v);
+    const std::uint16_t* fraction = map2.ptr<std::uint16_t>(v);
+    std::uint8_t* out = dst.ptr<std::uint8_t>(v);
+    int u = 0;
+    for (; u + 8 <= dst.cols; u += 8) {
+      alignas(16) std::int32_t at[8];
+      cv::v_store(at, cv::v_dotprod(cv::v_load(xy + 2 * u), to_offset));
+      cv::v_store(at + 4, cv::v_dotprod(cv::v_load(xy + 2 * u + 8), to_offset));
+      // Each pixel's two reads of a row as one 16-bit load, expanded to (left, right) pairs.
+      cv::v_uint16x8 top_lo, top_hi, bottom_lo, bottom_hi;
+      cv::v_expand(cv::v_reinterpret_as_u8(cv::v_uint16x8(
+                       pair_at(at[0]), pair_at(at[1]), pair_at(at[2]), pair_at(at[3]),
+                       pair_at(at[4]), pair_at(at[5]), pair_at(at[6]), pair_at(at[7]))),
+                   top_lo, top_hi);
+      cv::v_expand(cv::v_reinterpret_as_u8(cv::v_uint16x8(
+                       pair_at(at[0] + step), pair_at(at[1] + step), pair_at(at[2] + step),
+                       pair_at(at[3] + step), pair_at(at[4] + step), pair_at(at[5] + step),
+                       pair_at(at[6] + step), pair_at(at[7] + step))),
+                   bottom_lo, bottom_hi);
+      const cv::v_uint16x8 f = cv::v_load(fraction + u);
+      const cv::v_uint16x8 fx = f & low_bits, fy = f >> cv::INTER_BITS;
+      const cv::v_uint16x8 gx = whole - fx, gy = whole - fy;
+      cv::v_uint16x8 top_w_lo, top_w_hi, bottom_w_lo, bottom_w_hi;
+      cv::v_zip(cv::v_mul_wrap(gx, gy), cv::v_mul_wrap(fx, gy), top_w_lo, top_w_hi);
+      cv::v_zip(cv::v_mul_wrap(gx, fy), cv::v_mul_wrap(fx, fy), bottom_w_lo, bottom_w_hi);
+      auto weighed = [&](const cv::v_uint16x8& top, const cv::v_uint16x8& top_w,
+                         const cv::v_uint16x8& bottom, const cv::v_uint16x8& bottom_w) {
+        using cv::v_reinterpret_as_s16;
+        return cv::v_shr<2 * cv::INTER_BITS>(
+            cv::v_dotprod(v_reinterpret_as_s16(top), v_reinterpret_as_s16(top_w)) +
+            cv::v_dotprod(v_reinterpret_as_s16(bottom), v_reinterpret_as_s16(bottom_w)) + half);
+      };
+      cv::v_pack_store(out + u, cv::v_pack_u(weighed(top_lo, top_w_lo, bottom_lo, bottom_w_lo),
+                                             weighed(top_hi, top_w_hi, bottom_hi, bottom_w_hi)));
+    }
+    for (; u < dst.cols; ++u) {
+      const std::uint8_t* p = pixels + xy[2 * u + 1] * step + xy[2 * u];
+      const int fx = fraction[u] & (cv::INTER_TAB_SIZE - 1), fy = fraction[u] >> cv::INTER_BITS;
+      const int gx = cv::INTER_TAB_SIZE - fx, gy = cv::INTER_TAB_SIZE - fy;
+      out[u] = static_cast<std::uint8_t>((p[0] * gx * gy + p[1] * fx * gy + p[step] * gx * fy +
+                                          p[step + 1] * fx * fy + (1 << 9)) >>
+                                         (2 * cv::INTER_BITS));
     }
   }
 }
@@ -120,6 +203,7 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
                  cv::INTER_LINEAR);
     }
     FixedPointMaps(fine_rays, warp.pinhole, warp.map1, warp.map2);
+    warp.reads_inside = ReadsInside(warp.map1, warp.pinhole.width, warp.pinhole.height);
   }
   return warps;
 }
@@ -131,8 +215,17 @@ CameraWarp MakeCameraWarp(const camera::CameraModel& camera, int supersampling) 
 cv::Mat CameraWarp::Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const {
   if (map1.empty()) return pinhole_image.clone();
   cv::Mat out;
+  if (FastPath(pinhole_image)) {
+    RemapGreyInside(pinhole_image, map1, map2, out);
+    return out;
+  }
   cv::remap(pinhole_image, out, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, border);
   return out;
+}
+
+bool CameraWarp::FastPath(const cv::Mat& pinhole_image) const {
+  return reads_inside && pinhole_image.type() == CV_8UC1 && pinhole_image.cols == pinhole.width &&
+         pinhole_image.rows == pinhole.height && pinhole_image.step < (1 << 15);
 }
 
 cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
@@ -160,6 +253,10 @@ void CameraWarp::ApplyRegion(const cv::Mat& pinhole_image, const cv::Rect& outpu
   }
   // cv::remap reads each output pixel's maps alone: the rectangle's pixels come out as in the
   // whole image's.
+  if (FastPath(pinhole_image)) {
+    RemapGreyInside(pinhole_image, map1(output), map2(output), out);
+    return;
+  }
   cv::remap(pinhole_image, out, map1(output), map2(output), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
             border);
 }

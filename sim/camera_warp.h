@@ -24,10 +24,13 @@ struct CameraWarp {
   // No distortion, covering every output pixel's ray, at `supersampling` times the density.
   camera::CameraModel pinhole;
   cv::Mat map1, map2;  // cv::remap maps (fixed point), empty when there is no distortion
+  // Whether every pixel's bilinear read (map1's pixel, the next one right and down) lies inside
+  // the pinhole image: grey images are then resampled by our own loop instead of cv::remap.
+  bool reads_inside = false;
 
   // The distorted image at `supersampling` times the camera's size from the pinhole image (same
   // type); `border` fills rays the pinhole image misses (none, by construction, unless the lens
-  // folds over).
+  // folds over). The pixels cv::remap gives (bilinear, its fixed point).
   cv::Mat Apply(const cv::Mat& pinhole_image, const cv::Scalar& border) const;
 
   // The pixels of the pinhole image that `Apply` reads for the output pixels in `output` (a
@@ -37,6 +40,9 @@ struct CameraWarp {
   // the pixels Apply gives there, reading only PinholeRectFor(output) of `pinhole_image`.
   void ApplyRegion(const cv::Mat& pinhole_image, const cv::Rect& output, const cv::Scalar& border,
                    cv::Mat& out) const;
+  // Whether Apply resamples `pinhole_image` by its own loop (grey, the pinhole's size, every
+  // read inside) rather than by cv::remap: the same pixels.
+  bool FastPath(const cv::Mat& pinhole_image) const;
 };
 
 // Precondition: supersampling >= 1.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 
 #include "core/markers/detector.h"
 #include "core/markers/marker_model.h"
@@ -384,6 +385,29 @@ TEST(CameraWarp, InterpolatedMapsFollowTheExactInverseOfTheLens) {
   }
   EXPECT_GT(compared, 6000);
   EXPECT_LT(worst, 0.05);  // px: remap's fixed point (1/32 px) and the grid's interpolation
+}
+
+TEST(CameraWarp, GreyResamplingGivesRemapsPixels) {
+  // Apply and ApplyRegion resample grey images by their own loop: the same bits as cv::remap, at
+  // one sample and at 2x2, over noise (every weight and every pixel value) and a region of odd
+  // width (the loop's scalar tail).
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const int supersamplings[] = {1, 2};
+  for (const CameraWarp& warp : MakeCameraWarps(camera, supersamplings)) {
+    cv::Mat view(warp.pinhole.height, warp.pinhole.width, CV_8UC1);
+    cv::randu(view, 0, 256);
+    ASSERT_TRUE(warp.FastPath(view));
+    cv::Mat expected;
+    cv::remap(view, expected, warp.map1, warp.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar(90));
+    EXPECT_EQ(cv::countNonZero(warp.Apply(view, cv::Scalar(90)) != expected), 0)
+        << "supersampling " << warp.supersampling;
+    const cv::Rect region(101, 37, 77, 45);
+    cv::Mat out;
+    warp.ApplyRegion(view, region, cv::Scalar(90), out);
+    EXPECT_EQ(cv::countNonZero(out != expected(region)), 0)
+        << "supersampling " << warp.supersampling;
+  }
 }
 
 TEST(RendererOptions, RejectsNonsense) {
