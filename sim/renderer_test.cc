@@ -11,6 +11,7 @@
 #include "core/markers/marker_model.h"
 #include "sim/camera_mount.h"
 #include "sim/camera_warp.h"
+#include "sim/sensor_effects.h"
 #include "sim/world_loader.h"
 
 namespace otslam::sim {
@@ -408,6 +409,30 @@ TEST(CameraWarp, GreyResamplingGivesRemapsPixels) {
     EXPECT_EQ(cv::countNonZero(out != expected(region)), 0)
         << "supersampling " << warp.supersampling;
   }
+}
+
+TEST(SensorEffects, VignettingDarkensTheCornersAloneAndKeepsTheRest) {
+  // No blur or noise: the centre keeps its value, the corners lose the vignetting's share, each
+  // sample rounded to the nearest; an odd width runs the last samples one at a time.
+  RendererOptions options = DefaultRendererOptions();
+  options.blur_sigma_px = 0.0;
+  options.noise_sigma = 0.0;
+  options.vignetting = 0.25;
+  const SensorEffects effects(options, 41, 31);
+  cv::Mat image(31, 41, CV_8UC1, cv::Scalar(200));
+  std::mt19937_64 rng(1);
+  effects.Apply(image, rng);
+  EXPECT_EQ(image.at<std::uint8_t>(15, 20), 200);
+  EXPECT_EQ(image.at<std::uint8_t>(0, 0), 150);
+  EXPECT_EQ(image.at<std::uint8_t>(30, 40), 150);
+  EXPECT_EQ(image.at<std::uint8_t>(15, 40), 200 - cvRound(50.0 * 400 / (400 + 225)));
+  options.vignetting = 0.0;
+  cv::Mat ramp(31, 41, CV_8UC1);
+  for (int i = 0; i < static_cast<int>(ramp.total()); ++i)
+    ramp.data[i] = static_cast<std::uint8_t>(i);
+  cv::Mat kept = ramp.clone();
+  SensorEffects(options, 41, 31).Apply(kept, rng);
+  EXPECT_EQ(cv::countNonZero(kept != ramp), 0);
 }
 
 TEST(RendererOptions, RejectsNonsense) {
