@@ -741,6 +741,7 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
   const camera::CameraModel& pinhole = warp.pinhole;
   const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
   cv::Mat depth;
+  std::vector<double> plane_depth;
   const cv::Mat& pinhole_points = PinholePointsFor(warp);
   for (const PlacedMarker& marker : markers) {
     const Eigen::Isometry3d T_world_marker = T_world_frame * marker.T_world_marker;
@@ -799,22 +800,27 @@ void GlScene::CoverMarkersOf(std::span<const PlacedMarker> markers,
     const double tolerance = 2 * std::max(std::abs(dx), std::abs(dy)) + 16.0 / (1 << 24) +
                              0.5 * std::abs(b) * 0.003 / (z_centre * z_centre);
     const cv::Rect reads = warp.PinholeRectFor(box);
-    if (reads.empty()) continue;
+    if (reads.width < 2 || reads.height < 2) continue;
     depth.create(reads.height, reads.width, CV_32F);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
     glPixelStorei(GL_PACK_ROW_LENGTH, reads.width);
     glReadPixels(reads.x, reads.y, reads.width, reads.height, GL_DEPTH_COMPONENT, GL_FLOAT,
                  depth.ptr());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    // Whether the view shows the marker at the four pixels from (x0, y0) that the warp reads.
+    // Whether the view shows the marker at the four pixels from (x0, y0) that the warp reads
+    // (inside `reads` by its making), its plane's depth summed per column and row as
+    // d0 + dx x + dy y.
+    plane_depth.resize(reads.width);
+    for (int c = 0; c < reads.width; ++c) plane_depth[c] = d0 + dx * (reads.x + c);
     auto shows_marker = [&](int x0, int y0) {
-      for (int y = y0; y <= y0 + 1; ++y) {
-        const float* row = depth.ptr<float>(std::clamp(y - reads.y, 0, reads.height - 1));
-        for (int x = x0; x <= x0 + 1; ++x) {
-          if (!(row[std::clamp(x - reads.x, 0, reads.width - 1)] >=
-                d0 + dx * x + dy * y - tolerance)) {
-            return false;
-          }
+      const int c = std::clamp(x0 - reads.x, 0, reads.width - 2);
+      const int r = std::clamp(y0 - reads.y, 0, reads.height - 2);
+      for (int k = 0; k < 2; ++k) {
+        const float* row = depth.ptr<float>(r + k);
+        const double dy_y = dy * (reads.y + r + k);
+        if (!(row[c] >= plane_depth[c] + dy_y - tolerance) ||
+            !(row[c + 1] >= plane_depth[c + 1] + dy_y - tolerance)) {
+          return false;
         }
       }
       return true;
