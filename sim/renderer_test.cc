@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 
 #include "core/markers/detector.h"
 #include "core/markers/marker_model.h"
 #include "sim/camera_mount.h"
 #include "sim/camera_warp.h"
+#include "sim/sensor_effects.h"
 #include "sim/world_loader.h"
 
 namespace otslam::sim {
@@ -384,6 +386,53 @@ TEST(CameraWarp, InterpolatedMapsFollowTheExactInverseOfTheLens) {
   }
   EXPECT_GT(compared, 6000);
   EXPECT_LT(worst, 0.05);  // px: remap's fixed point (1/32 px) and the grid's interpolation
+}
+
+TEST(CameraWarp, GreyResamplingGivesRemapsPixels) {
+  // Apply and ApplyRegion resample grey images by their own loop: the same bits as cv::remap, at
+  // one sample and at 2x2, over noise (every weight and every pixel value) and a region of odd
+  // width (the loop's scalar tail).
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const int supersamplings[] = {1, 2};
+  for (const CameraWarp& warp : MakeCameraWarps(camera, supersamplings)) {
+    cv::Mat view(warp.pinhole.height, warp.pinhole.width, CV_8UC1);
+    cv::randu(view, 0, 256);
+    ASSERT_TRUE(warp.FastPath(view));
+    cv::Mat expected;
+    cv::remap(view, expected, warp.map1, warp.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar(90));
+    EXPECT_EQ(cv::countNonZero(warp.Apply(view, cv::Scalar(90)) != expected), 0)
+        << "supersampling " << warp.supersampling;
+    const cv::Rect region(101, 37, 77, 45);
+    cv::Mat out;
+    warp.ApplyRegion(view, region, cv::Scalar(90), out);
+    EXPECT_EQ(cv::countNonZero(out != expected(region)), 0)
+        << "supersampling " << warp.supersampling;
+  }
+}
+
+TEST(SensorEffects, VignettingDarkensTheCornersAloneAndKeepsTheRest) {
+  // No blur or noise: the centre keeps its value, the corners lose the vignetting's share, each
+  // sample rounded to the nearest; an odd width runs the last samples one at a time.
+  RendererOptions options = DefaultRendererOptions();
+  options.blur_sigma_px = 0.0;
+  options.noise_sigma = 0.0;
+  options.vignetting = 0.25;
+  const SensorEffects effects(options, 41, 31);
+  cv::Mat image(31, 41, CV_8UC1, cv::Scalar(200));
+  std::mt19937_64 rng(1);
+  effects.Apply(image, rng);
+  EXPECT_EQ(image.at<std::uint8_t>(15, 20), 200);
+  EXPECT_EQ(image.at<std::uint8_t>(0, 0), 150);
+  EXPECT_EQ(image.at<std::uint8_t>(30, 40), 150);
+  EXPECT_EQ(image.at<std::uint8_t>(15, 40), 200 - cvRound(50.0 * 400 / (400 + 225)));
+  options.vignetting = 0.0;
+  cv::Mat ramp(31, 41, CV_8UC1);
+  for (int i = 0; i < static_cast<int>(ramp.total()); ++i)
+    ramp.data[i] = static_cast<std::uint8_t>(i);
+  cv::Mat kept = ramp.clone();
+  SensorEffects(options, 41, 31).Apply(kept, rng);
+  EXPECT_EQ(cv::countNonZero(kept != ramp), 0);
 }
 
 TEST(RendererOptions, RejectsNonsense) {
