@@ -18,7 +18,10 @@ sim:
 # the loop only on a view of it from as near), and widen the map's association gate for far
 # sightings (10 cm plus 0.5 cm per square metre of range: 16 cm at 3.5 m); the side look of explore-thesis.yaml (the wall the robot follows is on its right); and measure
 # what turns and advances really turn only through a reference within 2 m (from 3-4 m the
-# facing's noise was learned as a drift, and a counter-turn against it sent seed 1 into a wall).
+# facing's noise was learned as a drift, and a counter-turn against it sent seed 1 into a wall);
+# and keep the lateral adjust's clearance from the box behind each mapped obstacle marker too
+# (0.2 m squares): box b4 shows the robot driving north along the east wall no marker, and its
+# corner passed within 0.2-8 cm of the robot on every seed of 1-20 (core/explore/box_clearance.h).
 mission:
   type: explore
   explore:
@@ -26,6 +29,7 @@ mission:
     localise: {against_map: true, origin_max_range_m: 2.0, association_gate_per_m2: 0.005}
     side_look: {pan_deg: -60, every_m: 0.2}
     orientation_adjust: {measure_max_range_m: 2.0}
+    lateral_adjust: {mapped_box_side_m: 0.20}
     end: {loop_evasions: 4, loop_min_area_m2: 0.5, max_photos: 150, max_seconds: 600}
 expect:
   completed: true

@@ -32,8 +32,10 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(reference.tie_rad >= 0.0, "reference.tie_deg must not be negative", error) &&
          Check(orientation_deadband_rad > 0.0 && orientation_turn_s > 0.0,
                "orientation_adjust needs a positive dead band and turn time", error) &&
-         Check(lateral_clearance_m >= 0.0 && lateral_turn_s > 0.0 && lateral_advance_s > 0.0,
-               "lateral_adjust needs a clearance and positive times", error) &&
+         Check(lateral_clearance_m >= 0.0 && lateral_turn_s > 0.0 && lateral_advance_s > 0.0 &&
+                   lateral_mapped_box_side_m >= 0.0,
+               "lateral_adjust needs a clearance, positive times and a box side not negative",
+               error) &&
          Check(evasion_distance_m > 0.0 && evasion_arc_s > 0.0 && evasion_arcs >= 1,
                "evasion needs a positive distance, arc time and at least one arc", error) &&
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
@@ -92,11 +94,14 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
         f->PositiveNumberOr("measure_max_range_m", o.turn_measure_max_range_m);
   }
   if (auto f = config.Optional("lateral_adjust")) {
-    f->ExpectOnlyKeys({"clearance_m", "robot_half_width_m", "turn_s", "advance_s"});
+    f->ExpectOnlyKeys(
+        {"clearance_m", "robot_half_width_m", "turn_s", "advance_s", "mapped_box_side_m"});
     o.lateral_clearance_m = f->NonNegativeNumberOr("clearance_m", o.lateral_clearance_m);
     o.robot_half_width_m = f->PositiveNumberOr("robot_half_width_m", o.robot_half_width_m);
     o.lateral_turn_s = f->PositiveNumberOr("turn_s", o.lateral_turn_s);
     o.lateral_advance_s = f->PositiveNumberOr("advance_s", o.lateral_advance_s);
+    o.lateral_mapped_box_side_m =
+        f->NonNegativeNumberOr("mapped_box_side_m", o.lateral_mapped_box_side_m);
   }
   if (auto f = config.Optional("evasion")) {
     f->ExpectOnlyKeys({"distance_m", "arc_s", "arcs", "forward_m", "left_m", "turn_deg",

@@ -35,6 +35,12 @@ struct ExploreOptions {
   double robot_half_width_m = 0.08;  // markers within it are ahead (evasion), not beside
   double lateral_turn_s = 0.3;
   double lateral_advance_s = 0.3;
+  // Ours: with against_map, the box behind each of the map's obstacle markers (a square of this
+  // side, its face in the middle of one side) counts as beside the path too, wherever the
+  // marker is. A box shows its marker to one side only: in the L-shaped room the robot drives
+  // north between the east wall and box b4, whose marked faces look away from it, and passed
+  // its corner within 0.2-8 cm on every seed of 1-20 (touching it on two). 0: off (the thesis's).
+  double lateral_mapped_box_side_m = 0.0;
 
   // Evasion (section 3.7.3): when the reference marker (or an obstacle marker ahead) is nearer
   // than this, turn left by arcs; G predicts the camera's displacement.

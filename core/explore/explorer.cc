@@ -429,6 +429,27 @@ void Explorer::CheckLateral(Facts& facts) {
       return;
     }
   }
+  const std::array<double, 2> box_gap = MappedBoxGaps();
+  for (int side = 0; side < 2; ++side) {
+    if (box_gap[side] < options_.lateral_clearance_m) {
+      facts.lateral_adjust = true;
+      lateral_turn_sign_ = side == 0 ? -1 : +1;
+      LOG_INFO("explore: C_f: mapped box " << box_gap[side] << " m beside the path on the "
+                                           << (side == 0 ? "left" : "right") << ": adjust");
+      return;
+    }
+  }
+}
+
+std::array<double, 2> Explorer::MappedBoxGaps() const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!(options_.lateral_mapped_box_side_m > 0.0) || !options_.against_map || !known_markers_ ||
+      !predicted_base_) {
+    return {kInf, kInf};
+  }
+  return BoxGapsBesidePath(*predicted_base_, known_markers_(),
+                           {options_.reference.wall_marker_id, options_.lateral_mapped_box_side_m,
+                            options_.robot_half_width_m, options_.evasion_distance_m});
 }
 
 std::optional<Eigen::Isometry3d> Explorer::PredictedCamera(double pan_rad) const {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/explore/advance_drift.h"
+#include "core/explore/box_clearance.h"
 #include "core/explore/explore_options.h"
 #include "core/explore/loop_area.h"
 #include "core/explore/states.h"
@@ -104,6 +105,10 @@ class Explorer {
   void PickReference();
   void CheckOrientation(Facts& facts);
   void CheckLateral(Facts& facts);
+  // Ours (ExploreOptions::lateral_mapped_box_side_m): the least gap between the robot's sides
+  // (left, right) and the boxes behind the map's obstacle markers, over the evasion distance
+  // ahead of dead reckoning's pose; infinity where none is.
+  std::array<double, 2> MappedBoxGaps() const;
   // keep_stop_pose: a robot that has not moved since an anchored photo keeps that photo's pose
   // (what localise.against_map does for every photo).
   void Localise(PhotoRecord& photo, bool keep_stop_pose = false);
