@@ -26,7 +26,8 @@ mission:
   type: explore
   explore:
     camera_mount: {forward_m: 0.06, height_m: 0.13, pan_axis_forward_m: 0.06}
-    localise: {against_map: true, origin_max_range_m: 2.0, association_gate_per_m2: 0.005}
+    localise: {against_map: true, origin_max_range_m: 2.0, association_gate_per_m2: 0.005,
+               new_marker_min_gates: 2}
     side_look: {pan_deg: -60, every_m: 0.2}
     orientation_adjust: {measure_max_range_m: 2.0}
     lateral_adjust: {mapped_box_side_m: 0.20}

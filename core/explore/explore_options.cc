@@ -38,6 +38,8 @@ bool ExploreOptions::IsValid(std::string* error) const {
                error) &&
          Check(evasion_distance_m > 0.0 && evasion_arc_s > 0.0 && evasion_arcs >= 1,
                "evasion needs a positive distance, arc time and at least one arc", error) &&
+         Check(new_marker_min_gates >= 1.0, "localise.new_marker_min_gates must be at least 1",
+               error) &&
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
          Check(std::abs(side_look_pan_rad) <= M_PI / 2.0,
@@ -160,8 +162,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   if (auto f = config.Optional("localise")) {
     f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos",
                        "against_map", "map_max_gate_m", "origin_max_range_m", "advance_sd_per_m",
-                       "association_gate_per_m2", "turn_sd_fraction", "evasion_yaw_sd_deg",
-                       "evasion_position_sd_m"});
+                       "association_gate_per_m2", "new_marker_min_gates", "turn_sd_fraction",
+                       "evasion_yaw_sd_deg", "evasion_position_sd_m"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
     if (auto gate = f->Optional("heading_gate_deg"))
@@ -172,6 +174,7 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.map_fix.max_gate_m = f->PositiveNumberOr("map_max_gate_m", o.map_fix.max_gate_m);
     o.association_gate_per_m2 =
         f->NonNegativeNumberOr("association_gate_per_m2", o.association_gate_per_m2);
+    o.new_marker_min_gates = f->PositiveNumberOr("new_marker_min_gates", o.new_marker_min_gates);
     o.advance_sd_per_m = f->NonNegativeNumberOr("advance_sd_per_m", o.advance_sd_per_m);
     o.turn_sd_fraction = f->NonNegativeNumberOr("turn_sd_fraction", o.turn_sd_fraction);
     o.evasion_yaw_sd_rad = DegreesOr(*f, "evasion_yaw_sd_deg", o.evasion_yaw_sd_rad);

@@ -160,6 +160,8 @@ struct ExploreOptions {
   // (map::MapOptions::association_gate_per_m2; 0, the thesis's fixed gate, unless a config sets
   // it).
   double association_gate_per_m2 = 0.0;
+  // Ours: map::MapOptions::new_marker_min_gates (1, the thesis's, unless a config sets it).
+  double new_marker_min_gates = 1.0;
   // Dead reckoning's uncertainty (one sigma), grown by each motion, gates the map's
   // association: metres per metre driven, the fraction of a turn in place, an evasion's
   // heading and position.

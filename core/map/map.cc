@@ -18,6 +18,9 @@ bool MapOptions::IsValid(std::string* error) const {
   if (!(association_gate_per_m2 >= 0.0) || !std::isfinite(association_gate_per_m2)) {
     return fail("association_gate_per_m2 must not be negative");
   }
+  if (!(new_marker_min_gates >= 1.0) || !std::isfinite(new_marker_min_gates)) {
+    return fail("new_marker_min_gates must be at least 1");
+  }
   if (sightings_to_confirm < 1) return fail("sightings_to_confirm must be at least 1");
   if (!(marker_side_m > 0.0) || !std::isfinite(marker_side_m)) {
     return fail("marker_side_m must be positive");
@@ -42,6 +45,8 @@ const char* AssociationKindName(Association::Kind kind) {
       return "unknown-id";
     case Association::Kind::kDuplicate:
       return "duplicate";
+    case Association::Kind::kNearNode:
+      return "near-node";
   }
   return "?";
 }
@@ -156,6 +161,10 @@ Association MarkerMap::AddObservation(const Observation& observation, int id,
   // Near a node already taken in this photo: the same marker twice is a detector artefact.
   if (NearestIn(node_grid_, nodes_, id, xy, gate, {}) >= 0) {
     return {detection, -1, Association::Kind::kDuplicate};
+  }
+  if (options_.new_marker_min_gates > 1.0 &&
+      NearestIn(node_grid_, nodes_, id, xy, options_.new_marker_min_gates * gate, {}) >= 0) {
+    return {detection, -1, Association::Kind::kNearNode};
   }
 
   const int candidate_key = NearestIn(candidate_grid_, candidates_, id, xy, gate, taken);

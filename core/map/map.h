@@ -30,6 +30,14 @@ struct MapOptions {
   // same marker (the origin among them), each placed from its own views. 0: the thesis's fixed
   // gate.
   double association_gate_per_m2 = 0.0;
+  // Ours: a sighting beyond the gate of every node of its ID, but within this many gates of one,
+  // is neither that node nor a new marker: it is logged, not mapped (Association::kNearNode).
+  // Re-seen from afar at the end of the L-shaped room's loop, when the map's estimate of the
+  // robot had drifted 15-20 cm, the origin itself landed 18 cm from its node (seed 8, from
+  // 3.5-3.6 m: gate 16.5 cm) and became a second node 9 cm from it after the joint BA, too far
+  // apart to merge. Two markers of one ID on one wall are 0.7 m apart or more, 0.42 m across a
+  // corner. 1: every sighting beyond the gate is a new marker (the thesis's).
+  double new_marker_min_gates = 1.0;
   int sightings_to_confirm = 2;  // thesis: seen at least twice
   double marker_side_m = 0.10;   // black square's side, for reprojection
   CameraMount mount;             // the camera on the robot (robot model)
@@ -85,9 +93,10 @@ struct Association {
     kCandidate,  // a sighting of a candidate not yet confirmed (new or known)
     kUnknownId,  // ID 5 (well-formed, none of the four): logged, not mapped
     kDuplicate,  // a second detection in one photo gated onto a node already taken
+    kNearNode,   // beyond a node's gate but too near it for another marker: logged, not mapped
   };
   int detection = 0;
-  int key = -1;  // the node or candidate, -1 for kUnknownId and kDuplicate
+  int key = -1;  // the node or candidate, -1 for kUnknownId, kDuplicate and kNearNode
   Kind kind = Kind::kCandidate;
 };
 const char* AssociationKindName(Association::Kind kind);

@@ -171,6 +171,9 @@ class MapFileReader {
     if (o.Has("association_gate_per_m2")) {
       options.association_gate_per_m2 = o["association_gate_per_m2"].Number();
     }
+    if (o.Has("new_marker_min_gates")) {
+      options.new_marker_min_gates = o["new_marker_min_gates"].Number();
+    }
     options.sightings_to_confirm = o["sightings_to_confirm"].Int(1, kMaxInt);
     options.marker_side_m = o["marker_side_m"].Number();
     const Field mount = o["mount"];
@@ -291,6 +294,7 @@ std::string MapText(const MarkerMap& map, const std::vector<std::string>& photo_
                          {"options",
                           {{"association_gate_m", o.association_gate_m},
                            {"association_gate_per_m2", o.association_gate_per_m2},
+                           {"new_marker_min_gates", o.new_marker_min_gates},
                            {"sightings_to_confirm", o.sightings_to_confirm},
                            {"marker_side_m", o.marker_side_m},
                            {"mount",

@@ -121,6 +121,18 @@ TEST(MapFile, KeepsTheGrowingGateAndReadsOlderFilesWithout) {
   EXPECT_EQ(MapFromJson(doc.dump(), "map.json").options().association_gate_per_m2, 0.0);
 }
 
+TEST(MapFile, KeepsTheNewMarkerBandAndReadsOlderFilesWithout) {
+  MapOptions options;
+  options.new_marker_min_gates = 2.0;
+  const MarkerMap with(options);
+  EXPECT_EQ(MapFromJson(MapToJson(with), "map.json").options().new_marker_min_gates, 2.0);
+  nlohmann::json doc = nlohmann::json::parse(MapToJson(with));
+  doc["options"].erase("new_marker_min_gates");
+  EXPECT_EQ(MapFromJson(doc.dump(), "map.json").options().new_marker_min_gates, 1.0);
+  doc["options"]["new_marker_min_gates"] = 0.5;
+  EXPECT_THROW(MapFromJson(doc.dump(), "map.json"), std::exception);
+}
+
 TEST(MapFile, RejectsTruncatedNewerAndInconsistentFiles) {
   const std::string text = MapToJson(BuildMap(MakeScene(SceneOptions{})));
   EXPECT_THAT(ErrorOf(text.substr(0, text.size() / 2)), HasSubstr("not valid JSON"));

@@ -144,6 +144,39 @@ TEST(MapGate, GrowsWithTheSightingsRange) {
   EXPECT_FALSE(options.IsValid(nullptr));
 }
 
+// Seed 8 of scenarios/l-room-loop.yaml (session 12's final tree, map.json): at the end of the
+// loop the robot, its estimate drifted, saw the origin from 3.62 m 18.3 cm from its node
+// (photo 108: 7.6 cm along the wall, 16.7 cm out of it), beyond the 16.6 cm gate; seen again
+// from 3.48 m it became a second node of the origin, 9 cm from it after the joint BA.
+TEST(MapGate, ASightingJustBeyondANodesGateIsNoNewMarker) {
+  for (const double min_gates : {1.0, 2.0}) {
+    SCOPED_TRACE(min_gates);
+    MapOptions options;
+    options.association_gate_per_m2 = 0.005;
+    options.new_marker_min_gates = min_gates;
+    MarkerMap map(options);
+    const Eigen::Isometry3d origin = MapFromOriginMarker(options.mount.height_m);
+    PhotoRecord first;
+    first.number = 1;
+    first.detections.push_back(SeenFrom(options, {0.8, 0.0, M_PI}, origin, 1));
+    map.AddFirstPhoto(first, 0);
+    const auto sighting = [&](int number, double dx, double dy) {
+      PhotoRecord photo;
+      photo.number = number;
+      photo.robot = {3.6, 0.0, M_PI};
+      photo.detections.push_back(SeenFrom(options, photo.robot, Shifted(origin, dx, dy), 1));
+      return map.AddPhoto(photo).front().kind;
+    };
+    EXPECT_EQ(sighting(2, 0.076, 0.167),
+              min_gates > 1.0 ? Association::Kind::kNearNode : Association::Kind::kCandidate);
+    // P4, 0.42 m from the origin across the corner, is another marker.
+    EXPECT_EQ(sighting(3, 0.30, -0.30), Association::Kind::kCandidate);
+  }
+  MapOptions options;
+  options.new_marker_min_gates = 0.5;
+  EXPECT_FALSE(options.IsValid(nullptr));
+}
+
 TEST(MapSynthetic, ThesisArenaMapsEveryMarkerSeenTwiceOnce) {
   const SyntheticScene scene = MakeScene(SceneOptions{});
   const MarkerMap map = BuildMap(scene);

@@ -62,6 +62,7 @@ map::MapOptions MapOptionsFor(const mission::Scenario& scenario) {
   map::MapOptions options;
   options.mount = scenario.explore.camera_mount;
   options.association_gate_per_m2 = scenario.explore.association_gate_per_m2;
+  options.new_marker_min_gates = scenario.explore.new_marker_min_gates;
   return options;
 }
 
