@@ -469,13 +469,13 @@ std::optional<double> Explorer::Miss(const Eigen::Isometry3d& T_map_camera, doub
 bool Explorer::FindOrigin(PhotoRecord& photo) const {
   if (!T_map_origin_) return false;
   // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
-  // the origin) only the reference can.
+  // the origin) only the origin's own detection can.
   double best = options_.origin_gate_m;
   bool found = false;
   for (size_t i = 0; i < photo.detections.size(); ++i) {
     const markers::MarkerDetection& d = photo.detections[i];
     if (d.id != options_.reference.wall_marker_id) continue;
-    if (!predicted_base_ && photo.reference != i) continue;
+    if (!predicted_base_ && photo.origin != i) continue;
     const Eigen::Isometry3d candidate =
         localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
     const std::optional<double> miss = Miss(candidate, photo.pan_rad);
@@ -563,13 +563,38 @@ geometry::Pose2 Explorer::Straight(double signed_m) const {
 
 void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   const bool first_fix = !T_map_origin_;
-  if (!T_map_origin_ && photo.reference &&
-      localise::FloorDistance(photo.detections[*photo.reference].T_camera_marker) <=
+  if (!T_map_origin_) {
+    // The first reference marker chosen near enough is the map's origin. Ours: with the
+    // reference beyond the origin's range, the squarest wall marker within it. In the L-shaped
+    // room the reference at the start is the east wall's P5, 3.5 m away, and the robot drove
+    // 1.7 m toward it (photos 1-20 on seed 14, every one unmapped) before it could found the
+    // map, and drove the same way again at the end of the loop to close it on a view of P5
+    // from within 2 m (seed 14 ran out of photos 2.1 m from it), while P1 on the south wall
+    // beside it was 0.75 m away from the first photo on.
+    std::vector<markers::MarkerDetection> near;
+    std::vector<size_t> index;
+    for (size_t i = 0; i < photo.detections.size(); ++i) {
+      if (localise::FloorDistance(photo.detections[i].T_camera_marker) <=
           options_.origin_max_range_m) {
-    // The first reference marker chosen near enough is the map's origin.
-    T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
-                                           options_.camera_mount, photo.pan_rad);
-    LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
+        near.push_back(photo.detections[i]);
+        index.push_back(i);
+      }
+    }
+    const bool reference_near =
+        photo.reference && std::find(index.begin(), index.end(), *photo.reference) != index.end();
+    const std::optional<size_t> squarest = localise::SelectReference(near, options_.reference);
+    if (reference_near) {
+      photo.origin = photo.reference;
+    } else if (squarest) {
+      photo.origin = index[*squarest];
+    }
+    if (photo.origin) {
+      T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.origin].T_camera_marker,
+                                             options_.camera_mount, photo.pan_rad);
+      LOG_INFO("explore: C_g: photo " << photo.number << ": its "
+                                      << (reference_near ? "reference " : "nearby wall ")
+                                      << "marker is the origin");
+    }
   }
   // A candidate pose is accepted when it puts the robot near where dead reckoning says it is,
   // heading roughly the same way (Miss): a marker mistaken for another of the same ID puts the

@@ -42,7 +42,11 @@ struct PhotoRecord {
   State state = State::kA;  // the state that took it (C_a, or C_m for the look before a turn)
   std::vector<markers::MarkerDetection> detections;
   std::optional<size_t> reference;  // index into detections
-  int evasions = 0;                 // evasions done before the photo (the node's "turns")
+  // The detection that became the map's origin, on the photo that founded the map: the
+  // reference, or (the reference beyond ExploreOptions::origin_max_range_m) the squarest wall
+  // marker within that range.
+  std::optional<size_t> origin;
+  int evasions = 0;  // evasions done before the photo (the node's "turns")
   // Drive motions made before the photo: photos with the same stop were taken from one robot
   // pose, only the camera pan differing (the joint optimisation gives them one pose).
   int stop = 0;

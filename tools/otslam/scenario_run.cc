@@ -240,8 +240,8 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
           record.detections = p.detections;
           if (the_map.HasOrigin()) {
             associations = the_map.AddPhoto(std::move(record));
-          } else if (p.reference) {
-            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.reference));
+          } else if (p.origin) {
+            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.origin));
           }
         }
         the_map.set_client_state(
