@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -132,6 +133,24 @@ TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   EXPECT_LT(r["mapped"]["ate_m"].get<double>(), 0.25);
   EXPECT_GE(r["mapped"]["markers_matched"].get<int>(), 10);
   EXPECT_LE(r["mapped"]["markers_spurious"].get<int>(), 1);
+}
+
+// The L-shaped room's start faces the east wall's P5 3.5 m away, beyond the 2 m within which
+// the scenario takes its origin; the south wall's P1 is 0.75 m away, beside the robot. Until
+// session 13 the map was founded only once P5 came within 2 m (photo 20 on seed 14), every
+// photo before it unmapped, and the loop closed only on a view of P5 from as near (seed 14 ran
+// out of photos 2.1 m from it). Now the nearby wall marker founds it on the first photo.
+TEST(LRoomLoop, TheFirstPhotoFoundsTheMapOnAWallMarkerNearEnough) {
+  const fs::path out = Scratch("l_room_origin");
+  RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string() +
+            " --seed 14");
+  const otslam::map::MarkerMap map = otslam::map::LoadMap(out / "map.json");
+  ASSERT_TRUE(map.HasOrigin());
+  EXPECT_EQ(map.Origin().observations.front().photo, 1);
+  EXPECT_EQ(map.Photos().front().number, 1);
+  // Seen from within the 2 m (camera frame: x right, z ahead).
+  const Eigen::Vector3d t = map.Origin().observations.front().T_camera_marker.translation();
+  EXPECT_LE(std::hypot(t.x(), t.z()), 2.0);
 }
 
 TEST(ScenarioRun, BadScenarioIsExitCodeTwoNamingTheField) {
