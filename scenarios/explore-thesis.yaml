@@ -16,7 +16,9 @@ reference: {wall_marker_id: 1, tie_deg: 2}
 orientation_adjust: {deadband_deg: 6, turn_s: 0.1}
 
 # Lateral adjust (section 3.7.5): keep 10 cm from markers beside the path (turn away, advance,
-# turn back). The robot is 0.15 m wide (robots/k0073.yaml).
+# turn back). The robot is 0.15 m wide (robots/k0073.yaml). Ours, left out here (0: off):
+# mapped_box_side_m keeps the clearance from the box behind each mapped obstacle marker too
+# (core/explore/box_clearance.h; scenarios/l-room-loop.yaml: 0.20).
 lateral_adjust: {clearance_m: 0.10, robot_half_width_m: 0.08, turn_s: 0.3, advance_s: 0.3}
 
 # Evasion (section 3.7.3): closer than 35 cm to the reference, turn left 90 degrees as two arc
@@ -95,7 +97,9 @@ turn:
 localise: {match_gate_m: 0.15, origin_gate_m: 0.25, heading_gate_deg: 45, chain_photos: 8,
            against_map: false}
 # (Ours, also: association_gate_per_m2, left out here, widens the map's 10 cm association gate
-# by that times a sighting's squared range.)
+# by that times a sighting's squared range; new_marker_min_gates, left out here (1), maps no new
+# marker within that many gates of a node of its ID. With origin_max_range_m finite, a first
+# reference beyond it leaves the origin to the squarest wall marker within it.)
 
 # The end: the origin seen again after 4 evasions closes the loop around the arena (ours: once
 # the path since the origin was chosen encloses at least loop_min_area_m2); budgets. Ours:

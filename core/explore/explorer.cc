@@ -468,14 +468,15 @@ std::optional<double> Explorer::Miss(const Eigen::Isometry3d& T_map_camera, doub
 
 bool Explorer::FindOrigin(PhotoRecord& photo) const {
   if (!T_map_origin_) return false;
-  // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
-  // the origin) only the origin's own detection can.
+  // Eq. 3.4 when a wall marker can be the origin; before any prediction only the one that
+  // founded the map (on the photo that chose the origin), or the reference (the first photo of
+  // a resumed run).
   double best = options_.origin_gate_m;
   bool found = false;
   for (size_t i = 0; i < photo.detections.size(); ++i) {
     const markers::MarkerDetection& d = photo.detections[i];
     if (d.id != options_.reference.wall_marker_id) continue;
-    if (!predicted_base_ && photo.origin != i) continue;
+    if (!predicted_base_ && (photo.origin ? *photo.origin : photo.reference) != i) continue;
     const Eigen::Isometry3d candidate =
         localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
     const std::optional<double> miss = Miss(candidate, photo.pan_rad);
