@@ -153,6 +153,25 @@ TEST(LRoomLoop, TheFirstPhotoFoundsTheMapOnAWallMarkerNearEnough) {
   EXPECT_LE(std::hypot(t.x(), t.z()), 2.0);
 }
 
+// Seed 13: the loop's drift had put the robot 30 cm off when it looked east along the south
+// wall before its last evasion and saw the origin from 0.84 m; the stop kept its pose and the
+// origin was mapped a second time 31 cm from its node. A view of the origin that near now fixes
+// the standing robot afresh. Markers of one ID are 0.42 m apart at the least (across a corner).
+TEST(LRoomLoop, TheOriginSeenNearBeforeTheLastEvasionIsMappedOnce) {
+  const fs::path out = Scratch("l_room_near_origin");
+  RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string() +
+            " --seed 13");
+  const otslam::map::MarkerMap map = otslam::map::LoadMap(out / "map.json");
+  const std::vector<otslam::map::MarkerNode>& nodes = map.Nodes();
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    for (size_t j = i + 1; j < nodes.size(); ++j) {
+      if (nodes[i].id != nodes[j].id) continue;
+      EXPECT_GT((nodes[i].xy() - nodes[j].xy()).norm(), 0.35)
+          << "nodes " << nodes[i].key << " and " << nodes[j].key;
+    }
+  }
+}
+
 TEST(ScenarioRun, BadScenarioIsExitCodeTwoNamingTheField) {
   const fs::path dir = Scratch("bad");
   fs::create_directories(dir);

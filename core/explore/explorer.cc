@@ -604,12 +604,27 @@ void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   // through a marker seen with the camera panned would only add that marker's pose error.
   const bool still_anchored =
       !moved_since_localised_ && !recent_.empty() && recent_.back().anchored;
+  // Ours (against_map): the origin in view near enough to close the loop on fixes a standing
+  // robot afresh. The stop's pose carries the loop's drift: L-room seed 13 looked east from the
+  // south-west corner before its last evasion, saw the origin from 0.84 m 30 cm from where the
+  // stop's pose put it, kept the pose, and mapped the origin a second time. Eq. 3.4 from it
+  // alone: a map fix would not pair it so far off, and from near its pose is read well.
+  PhotoRecord origin_probe = photo;
+  const bool near_origin = options_.against_map && still_anchored && FindOrigin(origin_probe) &&
+                           origin_probe.origin_range_m <= options_.origin_max_range_m;
   photo.source = PoseSource::kNone;
   photo.anchored = false;
   // Dead reckoning's uncertainty, unless a marker fix says better.
   photo.position_sd_m = predicted_position_sd_m_;
   photo.yaw_sd_rad = predicted_yaw_sd_rad_;
-  if (still_anchored && (options_.against_map || keep_stop_pose)) {
+  if (near_origin) {
+    photo.source = PoseSource::kOrigin;
+    photo.T_map_camera = origin_probe.T_map_camera;
+    photo.origin_range_m = origin_probe.origin_range_m;
+    photo.anchored = true;
+    photo.position_sd_m = kMarkerFixPositionSdM;
+    photo.yaw_sd_rad = kMarkerFixYawSdRad;
+  } else if (still_anchored && (options_.against_map || keep_stop_pose)) {
     // A robot that has not moved since an anchored photo is where that photo put it: a fix
     // through a marker seen with the camera panned would only add that marker's pose error
     // (2-4 degrees of facing from 2 m in a panned photo: 10-15 cm). The origin in view still
