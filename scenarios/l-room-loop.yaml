@@ -14,9 +14,13 @@ sim:
   seed: 1
 # The thesis's exploration (scenarios/explore-thesis.yaml: the keys left out keep the thesis's
 # values) with ours for the larger room: localise against the whole map built so far, fused
-# with dead reckoning (core/localise/map_fix.h), take the origin only from within 2 m (and close
-# the loop only on a view of it from as near), and widen the map's association gate for far
-# sightings (10 cm plus 0.5 cm per square metre of range: 16 cm at 3.5 m); the side look of explore-thesis.yaml (the wall the robot follows is on its right); and measure
+# with dead reckoning (core/localise/map_fix.h), take the origin only from within 2 m (the
+# squarest wall marker within it when the reference is farther: P1 beside the start; and close
+# the loop only on a view of it from as near, a near view fixing even a standing robot afresh),
+# and widen the map's association gate for far sightings (10 cm plus 0.5 cm per square metre of
+# range: 16 cm at 3.5 m), mapping no new marker within twice the gate of a node of its ID (the
+# origin, re-seen from 3.6 m 18 cm off at the loop's end, had become a second node); the side
+# look of explore-thesis.yaml (the wall the robot follows is on its right); and measure
 # what turns and advances really turn only through a reference within 2 m (from 3-4 m the
 # facing's noise was learned as a drift, and a counter-turn against it sent seed 1 into a wall);
 # and keep the lateral adjust's clearance from the box behind each mapped obstacle marker too

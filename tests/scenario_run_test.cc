@@ -116,15 +116,12 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // the corner: a sighting of one fits the other a quarter turn away. Localisation must not take
 // it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
 // 3.1 m trajectory error, 27 of 29 markers misplaced).
-// Disabled until the scenario meets every expectation on seeds 1-10: with the side look, turns
-// measured only through references within 2 m, the loop closed only on a view of the origin
-// from within 2 m, an association gate growing with range (scenarios/l-room-loop.yaml) and the
-// joint BA merging a marker mapped twice and leaving out unexplained ambiguous views first (session
-// 12: seed 10's map is no longer a quarter turn off), no seed touches anything and seed 1 passes
-// here, but 2 of 10 seeds still fail (6 and 7: 2.5 and 5.8 cm RMS, pulled by far views of the east
-// end), and other noise draws alone took it to 6 failing and 2 touching.
-// docs/scenario-runs.md has every seed.
-// Disabled: 2 of seeds 1-10 fail, and the count moves with changes outside the room (above).
+// Disabled until the scenario meets every expectation on every seed, reliably: with the options
+// of scenarios/l-room-loop.yaml (session 13: the mapped boxes kept clear of, no new marker within
+// two gates of a node, the origin founded near the start, a near view of the origin fixing a
+// standing robot) 19 of seeds 1-20 meet every expectation and none touches anything, but seed 13
+// ends at 2.2 / 5.1 cm, and the count moves with changes outside the room (other noise draws
+// alone once took 7 of 10 to 4). docs/scenario-runs.md has every seed.
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
