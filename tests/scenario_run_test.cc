@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -115,15 +116,12 @@ TEST(ThesisTest2, ItsSeedExploresToTheEnd) { ExpectAWholeRun("thesis-test2", 1);
 // the corner: a sighting of one fits the other a quarter turn away. Localisation must not take
 // it (the heading gate), or the estimate leaves the true path for the rest of the run (it did:
 // 3.1 m trajectory error, 27 of 29 markers misplaced).
-// Disabled until the scenario meets every expectation on seeds 1-10: with the side look, turns
-// measured only through references within 2 m, the loop closed only on a view of the origin
-// from within 2 m, an association gate growing with range (scenarios/l-room-loop.yaml) and the
-// joint BA merging a marker mapped twice and leaving out unexplained ambiguous views first (session
-// 12: seed 10's map is no longer a quarter turn off), no seed touches anything and seed 1 passes
-// here, but 2 of 10 seeds still fail (6 and 7: 2.5 and 5.8 cm RMS, pulled by far views of the east
-// end), and other noise draws alone took it to 6 failing and 2 touching.
-// docs/scenario-runs.md has every seed.
-// Disabled: 2 of seeds 1-10 fail, and the count moves with changes outside the room (above).
+// Disabled until the scenario meets every expectation on every seed, reliably: with the options
+// of scenarios/l-room-loop.yaml (session 13: the mapped boxes kept clear of, no new marker within
+// two gates of a node, the origin founded near the start, a near view of the origin fixing a
+// standing robot) 19 of seeds 1-20 meet every expectation and none touches anything, but seed 13
+// ends at 2.2 / 5.1 cm, and the count moves with changes outside the room (other noise draws
+// alone once took 7 of 10 to 4). docs/scenario-runs.md has every seed.
 TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   const fs::path out = Scratch("l_room_loop");
   RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string());
@@ -132,6 +130,43 @@ TEST(LRoomLoop, DISABLED_TheEstimateFollowsTheTruthRoundTheCorners) {
   EXPECT_LT(r["mapped"]["ate_m"].get<double>(), 0.25);
   EXPECT_GE(r["mapped"]["markers_matched"].get<int>(), 10);
   EXPECT_LE(r["mapped"]["markers_spurious"].get<int>(), 1);
+}
+
+// The L-shaped room's start faces the east wall's P5 3.5 m away, beyond the 2 m within which
+// the scenario takes its origin; the south wall's P1 is 0.75 m away, beside the robot. Until
+// session 13 the map was founded only once P5 came within 2 m (photo 20 on seed 14), every
+// photo before it unmapped, and the loop closed only on a view of P5 from as near (seed 14 ran
+// out of photos 2.1 m from it). Now the nearby wall marker founds it on the first photo.
+TEST(LRoomLoop, TheFirstPhotoFoundsTheMapOnAWallMarkerNearEnough) {
+  const fs::path out = Scratch("l_room_origin");
+  RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string() +
+            " --seed 14");
+  const otslam::map::MarkerMap map = otslam::map::LoadMap(out / "map.json");
+  ASSERT_TRUE(map.HasOrigin());
+  EXPECT_EQ(map.Origin().observations.front().photo, 1);
+  EXPECT_EQ(map.Photos().front().number, 1);
+  // Seen from within the 2 m (camera frame: x right, z ahead).
+  const Eigen::Vector3d t = map.Origin().observations.front().T_camera_marker.translation();
+  EXPECT_LE(std::hypot(t.x(), t.z()), 2.0);
+}
+
+// Seed 13: the loop's drift had put the robot 30 cm off when it looked east along the south
+// wall before its last evasion and saw the origin from 0.84 m; the stop kept its pose and the
+// origin was mapped a second time 31 cm from its node. A view of the origin that near now fixes
+// the standing robot afresh. Markers of one ID are 0.42 m apart at the least (across a corner).
+TEST(LRoomLoop, TheOriginSeenNearBeforeTheLastEvasionIsMappedOnce) {
+  const fs::path out = Scratch("l_room_near_origin");
+  RunOtslam((kSource / "scenarios/l-room-loop.yaml").string() + " --out " + out.string() +
+            " --seed 13");
+  const otslam::map::MarkerMap map = otslam::map::LoadMap(out / "map.json");
+  const std::vector<otslam::map::MarkerNode>& nodes = map.Nodes();
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    for (size_t j = i + 1; j < nodes.size(); ++j) {
+      if (nodes[i].id != nodes[j].id) continue;
+      EXPECT_GT((nodes[i].xy() - nodes[j].xy()).norm(), 0.35)
+          << "nodes " << nodes[i].key << " and " << nodes[j].key;
+    }
+  }
 }
 
 TEST(ScenarioRun, BadScenarioIsExitCodeTwoNamingTheField) {

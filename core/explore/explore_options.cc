@@ -32,10 +32,14 @@ bool ExploreOptions::IsValid(std::string* error) const {
          Check(reference.tie_rad >= 0.0, "reference.tie_deg must not be negative", error) &&
          Check(orientation_deadband_rad > 0.0 && orientation_turn_s > 0.0,
                "orientation_adjust needs a positive dead band and turn time", error) &&
-         Check(lateral_clearance_m >= 0.0 && lateral_turn_s > 0.0 && lateral_advance_s > 0.0,
-               "lateral_adjust needs a clearance and positive times", error) &&
+         Check(lateral_clearance_m >= 0.0 && lateral_turn_s > 0.0 && lateral_advance_s > 0.0 &&
+                   lateral_mapped_box_side_m >= 0.0,
+               "lateral_adjust needs a clearance, positive times and a box side not negative",
+               error) &&
          Check(evasion_distance_m > 0.0 && evasion_arc_s > 0.0 && evasion_arcs >= 1,
                "evasion needs a positive distance, arc time and at least one arc", error) &&
+         Check(new_marker_min_gates >= 1.0, "localise.new_marker_min_gates must be at least 1",
+               error) &&
          Check(std::abs(evasion_look_pan_rad) <= M_PI / 2.0,
                "evasion.look_pan_deg must be within [-90, 90]", error) &&
          Check(std::abs(side_look_pan_rad) <= M_PI / 2.0,
@@ -92,11 +96,14 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
         f->PositiveNumberOr("measure_max_range_m", o.turn_measure_max_range_m);
   }
   if (auto f = config.Optional("lateral_adjust")) {
-    f->ExpectOnlyKeys({"clearance_m", "robot_half_width_m", "turn_s", "advance_s"});
+    f->ExpectOnlyKeys(
+        {"clearance_m", "robot_half_width_m", "turn_s", "advance_s", "mapped_box_side_m"});
     o.lateral_clearance_m = f->NonNegativeNumberOr("clearance_m", o.lateral_clearance_m);
     o.robot_half_width_m = f->PositiveNumberOr("robot_half_width_m", o.robot_half_width_m);
     o.lateral_turn_s = f->PositiveNumberOr("turn_s", o.lateral_turn_s);
     o.lateral_advance_s = f->PositiveNumberOr("advance_s", o.lateral_advance_s);
+    o.lateral_mapped_box_side_m =
+        f->NonNegativeNumberOr("mapped_box_side_m", o.lateral_mapped_box_side_m);
   }
   if (auto f = config.Optional("evasion")) {
     f->ExpectOnlyKeys({"distance_m", "arc_s", "arcs", "forward_m", "left_m", "turn_deg",
@@ -155,8 +162,8 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
   if (auto f = config.Optional("localise")) {
     f->ExpectOnlyKeys({"match_gate_m", "origin_gate_m", "heading_gate_deg", "chain_photos",
                        "against_map", "map_max_gate_m", "origin_max_range_m", "advance_sd_per_m",
-                       "association_gate_per_m2", "turn_sd_fraction", "evasion_yaw_sd_deg",
-                       "evasion_position_sd_m"});
+                       "association_gate_per_m2", "new_marker_min_gates", "turn_sd_fraction",
+                       "evasion_yaw_sd_deg", "evasion_position_sd_m"});
     o.match_gate_m = f->PositiveNumberOr("match_gate_m", o.match_gate_m);
     o.origin_gate_m = f->PositiveNumberOr("origin_gate_m", o.origin_gate_m);
     if (auto gate = f->Optional("heading_gate_deg"))
@@ -167,6 +174,7 @@ ExploreOptions LoadExploreOptions(const io::YamlField& config) {
     o.map_fix.max_gate_m = f->PositiveNumberOr("map_max_gate_m", o.map_fix.max_gate_m);
     o.association_gate_per_m2 =
         f->NonNegativeNumberOr("association_gate_per_m2", o.association_gate_per_m2);
+    o.new_marker_min_gates = f->PositiveNumberOr("new_marker_min_gates", o.new_marker_min_gates);
     o.advance_sd_per_m = f->NonNegativeNumberOr("advance_sd_per_m", o.advance_sd_per_m);
     o.turn_sd_fraction = f->NonNegativeNumberOr("turn_sd_fraction", o.turn_sd_fraction);
     o.evasion_yaw_sd_rad = DegreesOr(*f, "evasion_yaw_sd_deg", o.evasion_yaw_sd_rad);

@@ -35,6 +35,12 @@ struct ExploreOptions {
   double robot_half_width_m = 0.08;  // markers within it are ahead (evasion), not beside
   double lateral_turn_s = 0.3;
   double lateral_advance_s = 0.3;
+  // Ours: with against_map, the box behind each of the map's obstacle markers (a square of this
+  // side, its face in the middle of one side) counts as beside the path too, wherever the
+  // marker is. A box shows its marker to one side only: in the L-shaped room the robot drives
+  // north between the east wall and box b4, whose marked faces look away from it, and passed
+  // its corner within 0.2-8 cm on every seed of 1-20 (touching it on two). 0: off (the thesis's).
+  double lateral_mapped_box_side_m = 0.0;
 
   // Evasion (section 3.7.3): when the reference marker (or an obstacle marker ahead) is nearer
   // than this, turn left by arcs; G predicts the camera's displacement.
@@ -154,6 +160,8 @@ struct ExploreOptions {
   // (map::MapOptions::association_gate_per_m2; 0, the thesis's fixed gate, unless a config sets
   // it).
   double association_gate_per_m2 = 0.0;
+  // Ours: map::MapOptions::new_marker_min_gates (1, the thesis's, unless a config sets it).
+  double new_marker_min_gates = 1.0;
   // Dead reckoning's uncertainty (one sigma), grown by each motion, gates the map's
   // association: metres per metre driven, the fraction of a turn in place, an evasion's
   // heading and position.

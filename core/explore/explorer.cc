@@ -429,6 +429,27 @@ void Explorer::CheckLateral(Facts& facts) {
       return;
     }
   }
+  const std::array<double, 2> box_gap = MappedBoxGaps();
+  for (int side = 0; side < 2; ++side) {
+    if (box_gap[side] < options_.lateral_clearance_m) {
+      facts.lateral_adjust = true;
+      lateral_turn_sign_ = side == 0 ? -1 : +1;
+      LOG_INFO("explore: C_f: mapped box " << box_gap[side] << " m beside the path on the "
+                                           << (side == 0 ? "left" : "right") << ": adjust");
+      return;
+    }
+  }
+}
+
+std::array<double, 2> Explorer::MappedBoxGaps() const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!(options_.lateral_mapped_box_side_m > 0.0) || !options_.against_map || !known_markers_ ||
+      !predicted_base_) {
+    return {kInf, kInf};
+  }
+  return BoxGapsBesidePath(*predicted_base_, known_markers_(),
+                           {options_.reference.wall_marker_id, options_.lateral_mapped_box_side_m,
+                            options_.robot_half_width_m, options_.evasion_distance_m});
 }
 
 std::optional<Eigen::Isometry3d> Explorer::PredictedCamera(double pan_rad) const {
@@ -447,14 +468,15 @@ std::optional<double> Explorer::Miss(const Eigen::Isometry3d& T_map_camera, doub
 
 bool Explorer::FindOrigin(PhotoRecord& photo) const {
   if (!T_map_origin_) return false;
-  // Eq. 3.4 when a wall marker can be the origin; before any prediction (the photo that chose
-  // the origin) only the reference can.
+  // Eq. 3.4 when a wall marker can be the origin; before any prediction only the one that
+  // founded the map (on the photo that chose the origin), or the reference (the first photo of
+  // a resumed run).
   double best = options_.origin_gate_m;
   bool found = false;
   for (size_t i = 0; i < photo.detections.size(); ++i) {
     const markers::MarkerDetection& d = photo.detections[i];
     if (d.id != options_.reference.wall_marker_id) continue;
-    if (!predicted_base_ && photo.reference != i) continue;
+    if (!predicted_base_ && (photo.origin ? *photo.origin : photo.reference) != i) continue;
     const Eigen::Isometry3d candidate =
         localise::CameraFromOrigin(*T_map_origin_, d.T_camera_marker);
     const std::optional<double> miss = Miss(candidate, photo.pan_rad);
@@ -542,13 +564,38 @@ geometry::Pose2 Explorer::Straight(double signed_m) const {
 
 void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   const bool first_fix = !T_map_origin_;
-  if (!T_map_origin_ && photo.reference &&
-      localise::FloorDistance(photo.detections[*photo.reference].T_camera_marker) <=
+  if (!T_map_origin_) {
+    // The first reference marker chosen near enough is the map's origin. Ours: with the
+    // reference beyond the origin's range, the squarest wall marker within it. In the L-shaped
+    // room the reference at the start is the east wall's P5, 3.5 m away, and the robot drove
+    // 1.7 m toward it (photos 1-20 on seed 14, every one unmapped) before it could found the
+    // map, and drove the same way again at the end of the loop to close it on a view of P5
+    // from within 2 m (seed 14 ran out of photos 2.1 m from it), while P1 on the south wall
+    // beside it was 0.75 m away from the first photo on.
+    std::vector<markers::MarkerDetection> near;
+    std::vector<size_t> index;
+    for (size_t i = 0; i < photo.detections.size(); ++i) {
+      if (localise::FloorDistance(photo.detections[i].T_camera_marker) <=
           options_.origin_max_range_m) {
-    // The first reference marker chosen near enough is the map's origin.
-    T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.reference].T_camera_marker,
-                                           options_.camera_mount, photo.pan_rad);
-    LOG_INFO("explore: C_g: photo " << photo.number << ": its reference marker is the origin");
+        near.push_back(photo.detections[i]);
+        index.push_back(i);
+      }
+    }
+    const bool reference_near =
+        photo.reference && std::find(index.begin(), index.end(), *photo.reference) != index.end();
+    const std::optional<size_t> squarest = localise::SelectReference(near, options_.reference);
+    if (reference_near) {
+      photo.origin = photo.reference;
+    } else if (squarest) {
+      photo.origin = index[*squarest];
+    }
+    if (photo.origin) {
+      T_map_origin_ = localise::OriginAnchor(photo.detections[*photo.origin].T_camera_marker,
+                                             options_.camera_mount, photo.pan_rad);
+      LOG_INFO("explore: C_g: photo " << photo.number << ": its "
+                                      << (reference_near ? "reference " : "nearby wall ")
+                                      << "marker is the origin");
+    }
   }
   // A candidate pose is accepted when it puts the robot near where dead reckoning says it is,
   // heading roughly the same way (Miss): a marker mistaken for another of the same ID puts the
@@ -557,12 +604,27 @@ void Explorer::Localise(PhotoRecord& photo, bool keep_stop_pose) {
   // through a marker seen with the camera panned would only add that marker's pose error.
   const bool still_anchored =
       !moved_since_localised_ && !recent_.empty() && recent_.back().anchored;
+  // Ours (against_map): the origin in view near enough to close the loop on fixes a standing
+  // robot afresh. The stop's pose carries the loop's drift: L-room seed 13 looked east from the
+  // south-west corner before its last evasion, saw the origin from 0.84 m 30 cm from where the
+  // stop's pose put it, kept the pose, and mapped the origin a second time. Eq. 3.4 from it
+  // alone: a map fix would not pair it so far off, and from near its pose is read well.
+  PhotoRecord origin_probe = photo;
+  const bool near_origin = options_.against_map && still_anchored && FindOrigin(origin_probe) &&
+                           origin_probe.origin_range_m <= options_.origin_max_range_m;
   photo.source = PoseSource::kNone;
   photo.anchored = false;
   // Dead reckoning's uncertainty, unless a marker fix says better.
   photo.position_sd_m = predicted_position_sd_m_;
   photo.yaw_sd_rad = predicted_yaw_sd_rad_;
-  if (still_anchored && (options_.against_map || keep_stop_pose)) {
+  if (near_origin) {
+    photo.source = PoseSource::kOrigin;
+    photo.T_map_camera = origin_probe.T_map_camera;
+    photo.origin_range_m = origin_probe.origin_range_m;
+    photo.anchored = true;
+    photo.position_sd_m = kMarkerFixPositionSdM;
+    photo.yaw_sd_rad = kMarkerFixYawSdRad;
+  } else if (still_anchored && (options_.against_map || keep_stop_pose)) {
     // A robot that has not moved since an anchored photo is where that photo put it: a fix
     // through a marker seen with the camera panned would only add that marker's pose error
     // (2-4 degrees of facing from 2 m in a panned photo: 10-15 cm). The origin in view still

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/explore/advance_drift.h"
+#include "core/explore/box_clearance.h"
 #include "core/explore/explore_options.h"
 #include "core/explore/loop_area.h"
 #include "core/explore/states.h"
@@ -41,7 +42,11 @@ struct PhotoRecord {
   State state = State::kA;  // the state that took it (C_a, or C_m for the look before a turn)
   std::vector<markers::MarkerDetection> detections;
   std::optional<size_t> reference;  // index into detections
-  int evasions = 0;                 // evasions done before the photo (the node's "turns")
+  // The detection that became the map's origin, on the photo that founded the map: the
+  // reference, or (the reference beyond ExploreOptions::origin_max_range_m) the squarest wall
+  // marker within that range.
+  std::optional<size_t> origin;
+  int evasions = 0;  // evasions done before the photo (the node's "turns")
   // Drive motions made before the photo: photos with the same stop were taken from one robot
   // pose, only the camera pan differing (the joint optimisation gives them one pose).
   int stop = 0;
@@ -104,6 +109,10 @@ class Explorer {
   void PickReference();
   void CheckOrientation(Facts& facts);
   void CheckLateral(Facts& facts);
+  // Ours (ExploreOptions::lateral_mapped_box_side_m): the least gap between the robot's sides
+  // (left, right) and the boxes behind the map's obstacle markers, over the evasion distance
+  // ahead of dead reckoning's pose; infinity where none is.
+  std::array<double, 2> MappedBoxGaps() const;
   // keep_stop_pose: a robot that has not moved since an anchored photo keeps that photo's pose
   // (what localise.against_map does for every photo).
   void Localise(PhotoRecord& photo, bool keep_stop_pose = false);

@@ -62,6 +62,7 @@ map::MapOptions MapOptionsFor(const mission::Scenario& scenario) {
   map::MapOptions options;
   options.mount = scenario.explore.camera_mount;
   options.association_gate_per_m2 = scenario.explore.association_gate_per_m2;
+  options.new_marker_min_gates = scenario.explore.new_marker_min_gates;
   return options;
 }
 
@@ -239,8 +240,8 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
           record.detections = p.detections;
           if (the_map.HasOrigin()) {
             associations = the_map.AddPhoto(std::move(record));
-          } else if (p.reference) {
-            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.reference));
+          } else if (p.origin) {
+            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.origin));
           }
         }
         the_map.set_client_state(
