@@ -721,7 +721,10 @@ const cv::Mat& GlScene::PinholePointsFor(const CameraWarp& warp) {
                 warp.pinhole.fy * ray.y() + warp.pinhole.cy};
     }
   }
-  return pinhole_points_.emplace_back(camera, std::move(points)).points;
+  // Braces, not emplace_back's parentheses: clang 14 (the fuzz build) has no parenthesised
+  // aggregate initialisation.
+  pinhole_points_.push_back(PinholePoints{camera, std::move(points)});
+  return pinhole_points_.back().points;
 }
 
 void GlScene::CoverMarkers(const Eigen::Isometry3d& T_world_camera, const CameraWarp& warp,
