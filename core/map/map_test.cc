@@ -25,16 +25,22 @@ Eigen::Isometry3d Shifted(const Eigen::Isometry3d& pose, double dx, double dy) {
   return out;
 }
 
+// Starts `map` at the origin marker with the robot 0.8 m in front of it, seeing it and `more`.
+void StartAtOrigin(MarkerMap& map, const MapOptions& options,
+                   std::vector<markers::MarkerDetection> more = {}) {
+  PhotoRecord photo;
+  photo.number = 1;
+  photo.detections.push_back(
+      SeenFrom(options, {0.8, 0.0, M_PI}, MapFromOriginMarker(options.mount.height_m), 1));
+  for (auto& d : more) photo.detections.push_back(d);
+  map.AddFirstPhoto(photo, 0);
+}
+
 class MapByHand : public ::testing::Test {
  protected:
   // Starts a map at the origin with the robot 0.8 m in front of it, and returns the robot pose.
   geometry::Pose2 Start(std::vector<markers::MarkerDetection> more = {}) {
-    const geometry::Pose2 robot{0.8, 0.0, M_PI};
-    PhotoRecord photo;
-    photo.number = 1;
-    photo.detections.push_back(SeenFrom(options, robot, origin, 1));
-    for (auto& d : more) photo.detections.push_back(d);
-    map.AddFirstPhoto(photo, 0);
+    StartAtOrigin(map, options, std::move(more));
     return map.Photos().front().robot;
   }
   std::vector<Association> Add(int number, const geometry::Pose2& robot,
@@ -125,11 +131,8 @@ TEST(MapGate, GrowsWithTheSightingsRange) {
   MapOptions options;
   options.association_gate_per_m2 = 0.005;  // 10 cm + 0.5 cm per m^2: about 16 cm at 3.4 m
   MarkerMap map(options);
+  StartAtOrigin(map, options);
   const Eigen::Isometry3d origin = MapFromOriginMarker(options.mount.height_m);
-  PhotoRecord first;
-  first.number = 1;
-  first.detections.push_back(SeenFrom(options, {0.8, 0.0, M_PI}, origin, 1));
-  map.AddFirstPhoto(first, 0);
   const auto sighting = [&](int number, double range_m) {
     PhotoRecord photo;
     photo.number = number;
@@ -155,11 +158,8 @@ TEST(MapGate, ASightingJustBeyondANodesGateIsNoNewMarker) {
     options.association_gate_per_m2 = 0.005;
     options.new_marker_min_gates = min_gates;
     MarkerMap map(options);
+    StartAtOrigin(map, options);
     const Eigen::Isometry3d origin = MapFromOriginMarker(options.mount.height_m);
-    PhotoRecord first;
-    first.number = 1;
-    first.detections.push_back(SeenFrom(options, {0.8, 0.0, M_PI}, origin, 1));
-    map.AddFirstPhoto(first, 0);
     const auto sighting = [&](int number, double dx, double dy) {
       PhotoRecord photo;
       photo.number = number;
