@@ -304,3 +304,12 @@ std::vector<Touch> SkidSteer::TakeTouches() {
 }
 
 }  // namespace otslam::sim
+
+// Box2D 2.4 times each stage of every b2World::Step for b2World::GetProfile, reading the wall
+// clock (gettimeofday) about ten times a step. Nothing here reads the profile, and on this
+// virtual machine those reads were a tenth of the scripted drive's CPU (perf, sim_bench). These
+// definitions take the place of the library's (its own calls go through its PLT), so the
+// simulator reads no wall clock and the profile stays zero (SkidSteer.Box2DsProfileTimersAreOff).
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "sim/robot_model.h"
 #include "sim/square_room.h"
@@ -138,6 +140,29 @@ TEST(SkidSteer, RayCastsHitWallsAndBoxesNotTheRobot) {
   ASSERT_TRUE(wall.has_value());
   EXPECT_NEAR(*wall, 0.5, 1e-4);
   EXPECT_FALSE(physics.CastRay({0.5, 0.5}, M_PI, 0.3).has_value());  // wall beyond max range
+}
+
+// skid_steer.cc takes the place of Box2D's profiling timer, which read the wall clock about ten
+// times a step. A real timer would read the sleep, and a real profile the step of 120 circles
+// piled on each other (thousands of contacts: well over the microsecond it resolves).
+TEST(SkidSteer, Box2DsProfileTimersAreOff) {
+  const b2Timer timer;
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  EXPECT_EQ(timer.GetMilliseconds(), 0.0f);
+
+  b2World world(b2Vec2(0.0f, 0.0f));
+  b2CircleShape circle;
+  circle.m_radius = 1.0f;
+  for (int i = 0; i < 120; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(0.01f * static_cast<float>(i % 11), 0.01f * static_cast<float>(i / 11));
+    world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
+  }
+  world.Step(0.001f, 8, 3);
+  EXPECT_GT(world.GetContactCount(), 1000);
+  EXPECT_EQ(world.GetProfile().step, 0.0f);
+  EXPECT_EQ(world.GetProfile().solve, 0.0f);
 }
 
 }  // namespace
