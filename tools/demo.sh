@@ -6,14 +6,8 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-otslam=build/release/tools/otslam
-if ! "$otslam" --help | grep -q '^  run '; then
-  echo "demo: 'otslam run' is not built yet: the simulator and the mission are still open work"
-  echo "demo: (see README, 'What works today'). Nothing was run."
-  exit 1
-fi
 status=0
-"$otslam" run scenarios/thesis-test1.yaml --out out/thesis-test1 || status=$?
+build/release/tools/otslam run scenarios/thesis-test1.yaml --out out/thesis-test1 || status=$?
 if [ "$status" -le 1 ]; then
   echo "demo: map, pictures and report are in out/thesis-test1/ (start with report.md,"
   echo "demo: then map_joint.png and compare_joint.png)"
