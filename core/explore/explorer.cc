@@ -86,17 +86,12 @@ ExploreSummary Explorer::Run() {
         ok = CheckRobot(facts);
         break;
       case State::kA:
-        if (auto reason = EndReason()) {
-          facts.finished = true;
-          error_ = *reason;
-        } else {
-          ok = TakePhoto(facts);
-        }
+        if (!CheckEnd(facts)) ok = TakePhoto(facts);
         break;
       case State::kB:
         break;  // the detections came with the photo (the thesis received them here)
       case State::kC:
-        ok = CheckRange(facts);
+        if (!CheckEnd(facts)) ok = CheckRange(facts);
         break;
       case State::kD:
         PickReference();
@@ -125,7 +120,7 @@ ExploreSummary Explorer::Run() {
         ok = OrientationAdjust();
         break;
       case State::kK:
-        ok = CheckAhead(facts);
+        if (!CheckEnd(facts)) ok = CheckAhead(facts);
         break;
       case State::kL:
         ok = Advance();
@@ -183,6 +178,14 @@ std::optional<std::string> Explorer::EndReason() const {
     return "budget spent: " + std::to_string(options_.max_seconds) + " s of robot time";
   }
   return std::nullopt;
+}
+
+bool Explorer::CheckEnd(Facts& facts) {
+  std::optional<std::string> reason = EndReason();
+  if (!reason) return false;
+  facts.finished = true;
+  error_ = *reason;
+  return true;
 }
 
 bool Explorer::CheckRobot(Facts& facts) {

@@ -135,6 +135,10 @@ class Explorer {
   bool SideLook(const PhotoRecord& photo);
   bool PanTo(double angle_rad, const char* why);
   std::optional<std::string> EndReason() const;
+  // C_a's end check, and ours in C_c and C_k, before a move: true (and the facts and error_ set)
+  // when the run is over. The thesis checks only before a photo, so a run whose loop had closed
+  // (or whose budget was spent) drove one more motion before it ended.
+  bool CheckEnd(Facts& facts);
   Eigen::Vector3d InBase(const markers::MarkerDetection& detection) const;
   std::optional<Eigen::Isometry3d> PredictedCamera(double pan_rad) const;
   std::optional<double> Miss(const Eigen::Isometry3d& T_map_camera, double pan_rad) const;

@@ -85,6 +85,7 @@ State Next(State state, const Facts& facts) {
     case State::kB:
       return State::kD;
     case State::kC:
+      if (facts.finished) return State::kFin;
       return facts.range_too_close ? State::kM : State::kL;
     case State::kD:
       return State::kE;
@@ -97,6 +98,7 @@ State Next(State state, const Facts& facts) {
     case State::kH:
       return State::kK;
     case State::kK:
+      if (facts.finished) return State::kFin;
       return facts.too_close || facts.range_too_close ? State::kM : State::kL;
     case State::kI:
     case State::kJ:

@@ -5,7 +5,7 @@
 //   C_in  check the robot                          -> C_a, or C_fin when it is not there
 //   C_a   end reached? else photo                  -> C_fin | C_b (markers) | C_c (none)
 //   C_b   take the photo's detections              -> C_d
-//   C_c   ultrasonic check                         -> C_m (nearer than the threshold) | C_l
+//   C_c   end reached (ours)? else ultrasonic check -> C_fin | C_m (nearer than threshold) | C_l
 //   C_d   keep detections, pick the reference      -> C_e
 //   C_e   orientation adjust needed?               -> C_j | C_f
 //   C_f   lateral adjust needed?                   -> C_i | C_g
@@ -13,7 +13,7 @@
 //   C_h   update the map                           -> C_k
 //   C_i   lateral adjust                           -> C_a
 //   C_j   orientation adjust                       -> C_a
-//   C_k   can it advance? (reference distance)     -> C_m | C_l
+//   C_k   end reached (ours)? else can it advance? -> C_fin | C_m | C_l
 //   C_l   advance                                  -> C_a
 //   C_m   evasion (with a camera pan to verify)    -> C_a
 //   C_fin stop; the caller saves the lists and the map
@@ -32,7 +32,7 @@ const char* StateDescription(State state);
 struct Facts {
   bool hal_error = false;
   bool robot_ready = true;          // C_in
-  bool finished = false;            // C_a: the end condition holds
+  bool finished = false;            // C_a, C_c, C_k: the end condition holds
   bool markers_in_photo = false;    // C_a
   bool range_too_close = false;     // C_c and C_k: ultrasonic below its threshold
   bool orientation_adjust = false;  // C_e

@@ -42,6 +42,7 @@ TEST(States, PhotoBranchesOnMarkersAndEndsWhenFinished) {
 TEST(States, NoMarkersMeansUltrasonicThenAdvanceOrEvade) {
   EXPECT_EQ(Next(State::kC, Facts{}), State::kL);
   EXPECT_EQ(Next(State::kC, With(&Facts::range_too_close)), State::kM);
+  EXPECT_EQ(Next(State::kC, With(&Facts::finished)), State::kFin);  // ours: no move after the end
 }
 
 TEST(States, MarkersGoThroughAdjustChecksLocalisationAndMap) {
@@ -58,6 +59,8 @@ TEST(States, MarkersGoThroughAdjustChecksLocalisationAndMap) {
 TEST(States, DecideBetweenAdvanceAndEvasion) {
   EXPECT_EQ(Next(State::kK, Facts{}), State::kL);
   EXPECT_EQ(Next(State::kK, With(&Facts::too_close)), State::kM);
+  // Ours: a run whose loop closed at this stop's photos ends here instead of driving on.
+  EXPECT_EQ(Next(State::kK, With(&Facts::finished)), State::kFin);
   EXPECT_EQ(Next(State::kK, With(&Facts::range_too_close)), State::kM);
 }
 
