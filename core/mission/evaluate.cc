@@ -92,6 +92,7 @@ Evaluation Evaluate(const std::vector<MarkerPose>& map, const std::vector<Stampe
     if (true_matched[nearest_index]) ++e.markers_duplicated;
     true_matched[nearest_index] = true;
     ++e.markers_matched;
+    e.marker_errors.push_back({m.key, m.id, nearest_true, p - nearest_true});
     sum_squares += nearest * nearest;
     e.marker_error_max_m = std::max(e.marker_error_max_m, nearest);
     const Eigen::Vector2d a = p - origin, b = nearest_true - origin;

@@ -16,6 +16,15 @@ namespace otslam::mission {
 struct MarkerPose {
   int id = 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  int key = -1;  // a map marker's node key (the pictures' labels); -1 for a true marker
+};
+
+// One map marker paired with its true marker, on the floor plane in world axes.
+struct MarkerError {
+  int key = -1;
+  int id = 0;
+  Eigen::Vector2d true_xy_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d error_xy_m = Eigen::Vector2d::Zero();  // estimate minus truth
 };
 
 struct StampedPose {
@@ -31,6 +40,7 @@ struct Evaluation {
   int markers_duplicated = 0;
   double marker_error_rms_m = 0.0;
   double marker_error_max_m = 0.0;
+  std::vector<MarkerError> marker_errors;  // the matched map markers, in the map's order
   Eigen::Vector2d extent_m = Eigen::Vector2d::Zero();  // world axes, from the wall markers
   Eigen::Vector2d extent_true_m = Eigen::Vector2d::Zero();
   double ate_m = 0.0;  // RMS of the robot position error over the estimated poses

@@ -27,6 +27,7 @@ TEST(Evaluate, ThroughTheOriginsTruePoseWithoutFitting) {
   map[1].pose = map[1].pose * Eigen::Translation3d(0.0, 0.03, 0.0);
   map.push_back({3, At(5.0, 5.0)});
   map.push_back({map[2].id, map[2].pose * Eigen::Translation3d(0.02, 0.0, 0.0)});
+  for (size_t k = 0; k < map.size(); ++k) map[k].key = 10 + static_cast<int>(k);
   const std::vector<StampedPose> true_path = {{0.0, {0.5, 0.6, 0.0}}, {2.0, {1.5, 0.6, 0.0}}};
   std::vector<StampedPose> estimate = {
       {1.0, geometry::Pose2::FromIsometry3(T_world_map.inverse() * At(1.0, 0.64))}};
@@ -41,6 +42,15 @@ TEST(Evaluate, ThroughTheOriginsTruePoseWithoutFitting) {
   EXPECT_NEAR(e.extent_m.x(), 2.0, 1e-9);
   EXPECT_NEAR(e.extent_m.y(), 1.2, 1e-9);
   EXPECT_NEAR(e.ate_m, 0.04, 1e-9);
+  // Marker by marker: the matched ones in the map's order, the spurious one (key 15) left out.
+  ASSERT_EQ(e.marker_errors.size(), 6u);
+  EXPECT_EQ(e.marker_errors[1].key, 11);
+  EXPECT_EQ(e.marker_errors[1].id, 1);
+  EXPECT_NEAR((e.marker_errors[1].true_xy_m - Eigen::Vector2d(2.0, 0.3)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((e.marker_errors[1].error_xy_m - Eigen::Vector2d(0.0, 0.03)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(e.marker_errors[5].key, 16);
+  EXPECT_NEAR(e.marker_errors[5].error_xy_m.norm(), 0.02, 1e-9);
+  EXPECT_NEAR(e.marker_errors[0].error_xy_m.norm(), 0.0, 1e-9);
 }
 
 TEST(Evaluate, NamesTheMapsTurnAboutTheOrigin) {

@@ -39,6 +39,16 @@ nlohmann::json TruthJson(const std::optional<Evaluation>& truth) {
     j["extent_true_m"] = {e.extent_true_m.x(), e.extent_true_m.y()};
     j["ate_m"] = e.ate_m;
     j["turn_about_origin_deg"] = e.turn_about_origin_rad * 180.0 / M_PI;
+    nlohmann::json markers = nlohmann::json::array();
+    for (const MarkerError& m : e.marker_errors) {
+      nlohmann::json marker;
+      marker["key"] = m.key;
+      marker["id"] = m.id;
+      marker["true_xy_m"] = {m.true_xy_m.x(), m.true_xy_m.y()};
+      marker["error_xy_m"] = {m.error_xy_m.x(), m.error_xy_m.y()};
+      markers.push_back(marker);
+    }
+    j["marker_errors"] = markers;
   } else {
     for (const char* key : {"marker_error_rms_m", "marker_error_max_m", "extent_m", "extent_true_m",
                             "ate_m", "turn_about_origin_deg"}) {
@@ -250,6 +260,17 @@ std::string ReportMarkdown(const RunReport& r) {
       return Format("%.2f", e.turn_about_origin_rad * 180.0 / M_PI);
     });
     md << "\nMarkers in the world: " << r.markers_true << ". Collisions: " << r.collisions << ".\n";
+    if (jo.truth && !jo.truth->marker_errors.empty()) {
+      md << "\n### Marker by marker, joint BA\n\n"
+            "World axes; the nodes are the pictures' labels.\n\n"
+            "| node | ID | true x, y (cm) | error x, y (cm) | error (cm) "
+            "|\n|---|---|---|---|---|\n";
+      for (const MarkerError& m : jo.truth->marker_errors) {
+        md << "| " << m.key << " | " << m.id << " | " << Cm(m.true_xy_m.x()) << ", "
+           << Cm(m.true_xy_m.y()) << " | " << Cm(m.error_xy_m.x()) << ", " << Cm(m.error_xy_m.y())
+           << " | " << Cm(m.error_xy_m.norm()) << " |\n";
+      }
+    }
   }
   if (!r.files.empty()) {
     md << "\n## Files\n\n";

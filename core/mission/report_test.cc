@@ -22,6 +22,7 @@ RunReport Sample() {
   e.marker_error_max_m = 0.06;
   e.extent_m = {1.99, 1.2};
   e.extent_true_m = {2.0, 1.2};
+  e.marker_errors = {{0, 1, {0.0, 0.0}, {0.0, 0.0}}, {7, 2, {1.2, 0.5}, {0.03, -0.06}}};
   r.joint.truth = e;
   return r;
 }
@@ -39,6 +40,13 @@ TEST(Report, JsonHasTheIssuesKeys) {
     }
   }
   EXPECT_EQ(j["joint"]["extent_m"][0], 1.99);
+  ASSERT_EQ(j["joint"]["marker_errors"].size(), 2u);
+  EXPECT_EQ(j["joint"]["marker_errors"][1]["key"], 7);
+  EXPECT_EQ(j["joint"]["marker_errors"][1]["error_xy_m"][1], -0.06);
+}
+
+TEST(Report, MarkdownListsTheJointMapsMarkersOneByOne) {
+  EXPECT_THAT(ReportMarkdown(Sample()), HasSubstr("| 7 | 2 | 120.0, 50.0 | 3.0, -6.0 | 6.7 |"));
 }
 
 TEST(Report, ExpectationsAreJudgedOnTheJointMap) {

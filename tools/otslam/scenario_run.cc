@@ -68,7 +68,7 @@ map::MapOptions MapOptionsFor(const mission::Scenario& scenario) {
 
 std::vector<mission::MarkerPose> AsMarkerPoses(const std::vector<map::MapMarker>& markers) {
   std::vector<mission::MarkerPose> out;
-  for (const map::MapMarker& m : markers) out.push_back({m.id, m.T_map_marker});
+  for (const map::MapMarker& m : markers) out.push_back({m.id, m.T_map_marker, m.key});
   return out;
 }
 
