@@ -231,16 +231,32 @@ bool CameraWarp::FastPath(const cv::Mat& pinhole_image) const {
 cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
   if (map1.empty()) return output;  // the pinhole is the output
   // map1 holds each output pixel's bilinear read's top-left pixel; it reads that and the next.
-  int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
+  // Eight pixels' x and y at a time (a region at 2x2 has tens of thousands of pixels).
+  cv::v_int16x8 x_lo8 = cv::v_setall_s16(SHRT_MAX), x_hi8 = cv::v_setall_s16(SHRT_MIN);
+  cv::v_int16x8 y_lo8 = x_lo8, y_hi8 = x_hi8;
+  int x_lo = SHRT_MAX, x_hi = SHRT_MIN, y_lo = SHRT_MAX, y_hi = SHRT_MIN;
   for (int v = output.y; v < output.y + output.height; ++v) {
-    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
-    for (int u = output.x; u < output.x + output.width; ++u) {
-      x_lo = std::min<int>(x_lo, row[u][0]);
-      x_hi = std::max<int>(x_hi, row[u][0]);
-      y_lo = std::min<int>(y_lo, row[u][1]);
-      y_hi = std::max<int>(y_hi, row[u][1]);
+    const short* row = map1.ptr<short>(v) + 2 * output.x;
+    int u = 0;
+    for (; u + 8 <= output.width; u += 8) {
+      cv::v_int16x8 x, y;
+      cv::v_load_deinterleave(row + 2 * u, x, y);
+      x_lo8 = cv::v_min(x_lo8, x);
+      x_hi8 = cv::v_max(x_hi8, x);
+      y_lo8 = cv::v_min(y_lo8, y);
+      y_hi8 = cv::v_max(y_hi8, y);
+    }
+    for (; u < output.width; ++u) {
+      x_lo = std::min<int>(x_lo, row[2 * u]);
+      x_hi = std::max<int>(x_hi, row[2 * u]);
+      y_lo = std::min<int>(y_lo, row[2 * u + 1]);
+      y_hi = std::max<int>(y_hi, row[2 * u + 1]);
     }
   }
+  x_lo = std::min<int>(x_lo, cv::v_reduce_min(x_lo8));
+  x_hi = std::max<int>(x_hi, cv::v_reduce_max(x_hi8));
+  y_lo = std::min<int>(y_lo, cv::v_reduce_min(y_lo8));
+  y_hi = std::max<int>(y_hi, cv::v_reduce_max(y_hi8));
   return cv::Rect(x_lo, y_lo, x_hi - x_lo + 2, y_hi - y_lo + 2) &
          cv::Rect(0, 0, pinhole.width, pinhole.height);
 }

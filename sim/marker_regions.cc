@@ -52,7 +52,7 @@ std::vector<cv::Rect> MarkerRegions(const Eigen::Isometry3d& T_world_camera,
     // The printed face looks along the marker's -z.
     const Eigen::Vector3d normal = -T_camera_marker.linear().col(2);
     if (normal.dot(-T_camera_marker.translation()) <= 0.0) continue;
-    const double half = marker.side_m / 2 + marker.quiet_zone_m;
+    const double half = marker.side_m / 2 + (options.quiet_zone ? marker.quiet_zone_m : 0.0);
     // The quad through a pinhole is the convex hull of its corners' projections, once the part
     // nearer than kMinDepthM is cut off: a rectangle of normalised coordinates bounds it.
     std::vector<Eigen::Vector3d> corners;

@@ -128,7 +128,8 @@ TEST(MarkerRegions, PixelsInsideAreThoseOfTheWholePhotoSupersampled) {
     std::mt19937_64 a(1), b(1);
     const cv::Mat fast = around_markers.RenderCamera(T, camera, a);
     const cv::Mat slow = whole.RenderCamera(T, camera, b);
-    const std::vector<cv::Rect> regions = MarkerRegions(T, camera, warp.pinhole, world.markers);
+    const std::vector<cv::Rect> regions =
+        MarkerRegions(T, camera, warp.pinhole, world.markers, kSupersampledRegionOptions);
     cv::Mat inside(camera.height, camera.width, CV_8U, cv::Scalar(0));
     for (const cv::Rect& r : regions) {
       EXPECT_EQ(cv::norm(fast(r), slow(r), cv::NORM_INF), 0.0) << r;

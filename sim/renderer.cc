@@ -121,7 +121,7 @@ cv::Mat Renderer::RenderCamera(const Eigen::Isometry3d& T_world_camera,
   std::optional<std::vector<cv::Rect>> regions;
   if (ss > 1 && impl_->options.supersample_markers_only) {
     regions = MarkerRegions(T_world_camera, camera, setup.one_warp->pinhole,
-                            MarkersInWorld(impl_->world, bodies));
+                            MarkersInWorld(impl_->world, bodies), kSupersampledRegionOptions);
     double area = 0.0;
     for (const cv::Rect& r : *regions) area += r.area();
     if (area > kMostOfThePhoto * camera.width * camera.height) regions.reset();
