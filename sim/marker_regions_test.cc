@@ -138,7 +138,7 @@ TEST(MarkerRegions, PixelsInsideAreThoseOfTheWholePhotoSupersampled) {
     views_with_regions += !regions.empty();
     cv::Mat difference;
     cv::absdiff(fast, slow, difference);
-    // 0.19 to 0.42 grey levels on these views
+    // 0.21 to 0.45 grey levels on these views (0.19 to 0.42 with the quiet zones at 2x2)
     EXPECT_LT(cv::mean(difference, ~inside)[0], 0.6) << "grey levels, outside the regions";
   }
   EXPECT_GE(views_with_regions, 3);
