@@ -128,7 +128,8 @@ TEST(MarkerRegions, PixelsInsideAreThoseOfTheWholePhotoSupersampled) {
     std::mt19937_64 a(1), b(1);
     const cv::Mat fast = around_markers.RenderCamera(T, camera, a);
     const cv::Mat slow = whole.RenderCamera(T, camera, b);
-    const std::vector<cv::Rect> regions = MarkerRegions(T, camera, warp.pinhole, world.markers);
+    const std::vector<cv::Rect> regions =
+        MarkerRegions(T, camera, warp.pinhole, world.markers, kSupersampledRegionOptions);
     cv::Mat inside(camera.height, camera.width, CV_8U, cv::Scalar(0));
     for (const cv::Rect& r : regions) {
       EXPECT_EQ(cv::norm(fast(r), slow(r), cv::NORM_INF), 0.0) << r;
@@ -137,7 +138,7 @@ TEST(MarkerRegions, PixelsInsideAreThoseOfTheWholePhotoSupersampled) {
     views_with_regions += !regions.empty();
     cv::Mat difference;
     cv::absdiff(fast, slow, difference);
-    // 0.19 to 0.42 grey levels on these views
+    // 0.21 to 0.45 grey levels on these views (0.19 to 0.42 with the quiet zones at 2x2)
     EXPECT_LT(cv::mean(difference, ~inside)[0], 0.6) << "grey levels, outside the regions";
   }
   EXPECT_GE(views_with_regions, 3);
