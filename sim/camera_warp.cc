@@ -230,16 +230,35 @@ bool CameraWarp::FastPath(const cv::Mat& pinhole_image) const {
 
 cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
   if (map1.empty()) return output;  // the pinhole is the output
+  if (output.empty()) return {};
   // map1 holds each output pixel's bilinear read's top-left pixel; it reads that and the next.
+  // Four pixels' (x, y) pairs at a time, x in the even lanes and y in the odd ones (a photo asks
+  // for every marker region's rectangle: scalar, this was 1 % of a simulated run).
+  cv::v_int16x8 lo = cv::v_setall_s16(SHRT_MAX), hi = cv::v_setall_s16(SHRT_MIN);
   int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
   for (int v = output.y; v < output.y + output.height; ++v) {
-    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
-    for (int u = output.x; u < output.x + output.width; ++u) {
-      x_lo = std::min<int>(x_lo, row[u][0]);
-      x_hi = std::max<int>(x_hi, row[u][0]);
-      y_lo = std::min<int>(y_lo, row[u][1]);
-      y_hi = std::max<int>(y_hi, row[u][1]);
+    const short* row = map1.ptr<short>(v, output.x);
+    int u = 0;
+    for (; u + 4 <= output.width; u += 4) {
+      const cv::v_int16x8 pairs = cv::v_load(row + 2 * u);
+      lo = cv::v_min(lo, pairs);
+      hi = cv::v_max(hi, pairs);
     }
+    for (; u < output.width; ++u) {
+      x_lo = std::min<int>(x_lo, row[2 * u]);
+      x_hi = std::max<int>(x_hi, row[2 * u]);
+      y_lo = std::min<int>(y_lo, row[2 * u + 1]);
+      y_hi = std::max<int>(y_hi, row[2 * u + 1]);
+    }
+  }
+  alignas(16) short lows[8], highs[8];
+  cv::v_store_aligned(lows, lo);
+  cv::v_store_aligned(highs, hi);
+  for (int k = 0; k < 8; k += 2) {
+    x_lo = std::min<int>(x_lo, lows[k]);
+    y_lo = std::min<int>(y_lo, lows[k + 1]);
+    x_hi = std::max<int>(x_hi, highs[k]);
+    y_hi = std::max<int>(y_hi, highs[k + 1]);
   }
   return cv::Rect(x_lo, y_lo, x_hi - x_lo + 2, y_hi - y_lo + 2) &
          cv::Rect(0, 0, pinhole.width, pinhole.height);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -408,6 +409,36 @@ TEST(CameraWarp, GreyResamplingGivesRemapsPixels) {
     warp.ApplyRegion(view, region, cv::Scalar(90), out);
     EXPECT_EQ(cv::countNonZero(out != expected(region)), 0)
         << "supersampling " << warp.supersampling;
+  }
+}
+
+TEST(CameraWarp, PinholeRectForHoldsEveryReadOfTheRegion) {
+  // The smallest rectangle of the pinhole image holding each output pixel's read (map1's pixel
+  // and the next right and down), clipped to the image: regions of every width modulo four (the
+  // vectorised loop's tail), at the edges and at the folded bottom-right corner.
+  const camera::CameraModel camera = camera::ThesisCamera();
+  const int supersamplings[] = {1, 2};
+  for (const CameraWarp& warp : MakeCameraWarps(camera, supersamplings)) {
+    const int w = warp.map1.cols, h = warp.map1.rows;
+    for (const cv::Rect& region :
+         {cv::Rect(101, 37, 77, 45), cv::Rect(0, 0, 1, 1), cv::Rect(5, 9, 2, 30),
+          cv::Rect(w - 3, h - 40, 3, 40), cv::Rect(0, 0, w, h), cv::Rect(w - 64, h - 64, 64, 64)}) {
+      int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
+      for (int v = region.y; v < region.br().y; ++v) {
+        for (int u = region.x; u < region.br().x; ++u) {
+          const cv::Vec2s at = warp.map1.at<cv::Vec2s>(v, u);
+          x_lo = std::min<int>(x_lo, at[0]);
+          x_hi = std::max<int>(x_hi, at[0] + 1);
+          y_lo = std::min<int>(y_lo, at[1]);
+          y_hi = std::max<int>(y_hi, at[1] + 1);
+        }
+      }
+      const cv::Rect expected = cv::Rect(x_lo, y_lo, x_hi - x_lo + 1, y_hi - y_lo + 1) &
+                                cv::Rect(0, 0, warp.pinhole.width, warp.pinhole.height);
+      EXPECT_EQ(warp.PinholeRectFor(region), expected)
+          << "supersampling " << warp.supersampling << ", region " << region;
+    }
+    EXPECT_TRUE(warp.PinholeRectFor(cv::Rect(10, 10, 0, 5)).empty());
   }
 }
 

@@ -276,10 +276,12 @@ std::string PhotoText(const PhotoRecord& p) {
   return text;
 }
 
-// The whole file, `photo_texts` being PhotoText of each of map.Photos(): what json::dump(1) gives
-// for the document with the photos in it, the photos' array spliced in as text (the document's
-// keys are sorted, so "photos" is its last, at depth one).
-std::string MapText(const MarkerMap& map, const std::vector<std::string>& photo_texts) {
+// The whole file into `text`, `photo_texts` being PhotoText of each of map.Photos(): what
+// json::dump(1) gives for the document with the photos in it, the photos' array spliced in as
+// text (the document's keys are sorted, so "photos" is its last, at depth one). `text` is
+// assigned, its capacity kept: a saver writes the file again after every photo into one buffer
+// (freeing a buffer that size made glibc consolidate its free lists at every save).
+void MapText(const MarkerMap& map, const std::vector<std::string>& photo_texts, std::string& text) {
   const MapOptions& o = map.options();
   json nodes = json::array(), candidates = json::array();
   for (const MarkerNode& n : map.Nodes()) nodes.push_back(NodeToJson(n));
@@ -309,18 +311,25 @@ std::string MapText(const MarkerMap& map, const std::vector<std::string>& photo_
                          {"nodes", nodes},
                          {"candidates", candidates},
                          {"client_state", map.client_state()}};
-  std::string text = document.dump(1);
+  const std::string head = document.dump(1);
   constexpr std::string_view kEmptyPhotos = "\n \"photos\": []\n}";
-  if (!text.ends_with(kEmptyPhotos)) throw std::logic_error("map file: \"photos\" is not last");
-  if (photo_texts.empty()) return text + "\n";
-  text.resize(text.size() - 4);  // the empty array's "[]\n}"
-  text += "[\n";
+  if (!head.ends_with(kEmptyPhotos)) throw std::logic_error("map file: \"photos\" is not last");
+  if (photo_texts.empty()) {
+    text.assign(head).append("\n");
+    return;
+  }
+  constexpr std::string_view kOpen = "[\n", kBetween = ",\n", kClose = "\n ]\n}\n";
+  size_t size = head.size() - 4 + kOpen.size() + kClose.size();
+  for (const std::string& p : photo_texts) size += p.size() + kBetween.size();
+  text.clear();
+  text.reserve(size);
+  text.append(head, 0, head.size() - 4);  // less the empty array's "[]\n}"
+  text += kOpen;
   for (size_t i = 0; i < photo_texts.size(); ++i) {
-    if (i > 0) text += ",\n";
+    if (i > 0) text += kBetween;
     text += photo_texts[i];
   }
-  text += "\n ]\n}\n";
-  return text;
+  text += kClose;
 }
 
 }  // namespace
@@ -328,7 +337,9 @@ std::string MapText(const MarkerMap& map, const std::vector<std::string>& photo_
 std::string MapToJson(const MarkerMap& map) {
   std::vector<std::string> photo_texts;
   for (const PhotoRecord& p : map.Photos()) photo_texts.push_back(PhotoText(p));
-  return MapText(map, photo_texts);
+  std::string text;
+  MapText(map, photo_texts, text);
+  return text;
 }
 
 MarkerMap MapFromJson(const std::string& text, const std::filesystem::path& origin) {
@@ -363,7 +374,8 @@ void MapSaver::Save(const MarkerMap& map) {
     photo_texts_.push_back(PhotoText(photos[i]));
   }
   if (!photos.empty()) last_number_ = photos.back().number;
-  io::WriteFileAtomically(file_, MapText(map, photo_texts_));
+  MapText(map, photo_texts_, text_);
+  io::WriteFileAtomically(file_, text_);
 }
 
 MarkerMap LoadMap(const std::filesystem::path& file) {

@@ -40,6 +40,7 @@ class MapSaver {
   std::filesystem::path file_;
   std::vector<std::string> photo_texts_;  // of the map's first photos, as they stand in the file
   int last_number_ = 0;                   // the number of the last of those photos
+  std::string text_;                      // the file's text, its buffer kept for the next save
 };
 // Throws io::InputError when the file cannot be read or is not a valid map.
 MarkerMap LoadMap(const std::filesystem::path& file);

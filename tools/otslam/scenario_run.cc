@@ -281,6 +281,11 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   report.images = photos.empty() ? 0 : photos.back().number;  // numbering spans a resume
   report.markers_mapped = static_cast<int>(the_map.Nodes().size());
   report.robot_seconds = summary.seconds;
+  // The ground truth is copied out and the robot closed before the optimisation and the
+  // pictures: a simulated robot's renderer (framebuffers, textures, lens maps, noise table, tens
+  // of MB) is freed, and what follows reuses that memory instead of touching new pages.
+  const std::optional<GroundTruth> truth = GroundTruthOf(robot);
+  opened->reset();
 
   // Optimisation, after the mission.
   const optimise::OptimisedMap thesis = optimise::OptimiseThesis(the_map, camera);
@@ -302,7 +307,6 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const std::vector<mission::StampedPose> joint_path = Stamped(joint.robot, the_map, photos);
 
   // Evaluation against ground truth, when the backend has it.
-  const std::optional<GroundTruth> truth = GroundTruthOf(robot);
   std::optional<Eigen::Isometry3d> T_world_map;
   if (truth) {
     report.markers_true = static_cast<int>(truth->markers.size());
