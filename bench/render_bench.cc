@@ -107,12 +107,14 @@ void BM_Albedo(benchmark::State& state) {
   const SurfaceTexture* textures[] = {&looks.floor, &looks.walls, &looks.boxes};
   const SurfaceTexture& texture = *textures[state.range(0)];
   double sum = 0.0;
+  std::vector<double> a(500);
+  for (int i = 0; i < 500; ++i) a[i] = (i + 0.5) * 0.002;
+  std::vector<Eigen::Vector3d> row(a.size());
   for (auto _ : state) {
+    const AlbedoGrid grid(texture, looks.seed, a);
     for (int j = 0; j < 150; ++j) {
-      for (int i = 0; i < 500; ++i) {
-        sum +=
-            Albedo(texture, looks.seed, Eigen::Vector2d((i + 0.5) * 0.002, (j + 0.5) * 0.002)).x();
-      }
+      grid.Row((j + 0.5) * 0.002, row);
+      for (const Eigen::Vector3d& albedo : row) sum += albedo.x();
     }
   }
   benchmark::DoNotOptimize(sum);

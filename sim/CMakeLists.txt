@@ -22,7 +22,7 @@ target_sources(otslam_sim PRIVATE world_loader.cc lighting.cc procedural_texture
 set_source_files_properties(procedural_texture.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 otslam_test(sim_world_loader_test SOURCES world_loader_test.cc LINK otslam_sim)
 otslam_test(sim_renderer_test SOURCES renderer_test.cc camera_mount_test.cc marker_regions_test.cc
-            mipmap_test.cc LINK otslam_sim)
+            mipmap_test.cc procedural_texture_test.cc LINK otslam_sim)
 
 # Robot model, physics, sensors and the sim backend.
 target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_robot.cc

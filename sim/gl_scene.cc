@@ -235,18 +235,22 @@ cv::Mat GlScene::Bake(const Patch& patch) const {
     }
   }
   cv::Mat texels(nb, na, options_.colour ? CV_8UC3 : CV_8UC1);
+  std::vector<double> a(na);
+  for (int i = 0; i < na; ++i) a[i] = patch.a0 + (i + 0.5) / na * la;
+  const AlbedoGrid grid(*patch.texture, patch.seed, a);
+  std::vector<Eigen::Vector3d> albedos(na);
   for (int j = 0; j < nb; ++j) {
     const int gj = j / kLightStep;
     const double fj = static_cast<double>(j % kLightStep) / kLightStep;
     std::uint8_t* row = texels.ptr<std::uint8_t>(j);
+    grid.Row(patch.b0 + (j + 0.5) / nb * lb, albedos);
     for (int i = 0; i < na; ++i) {
       const int gi = i / kLightStep;
       const double fi = static_cast<double>(i % kLightStep) / kLightStep;
       const double e =
           (1 - fj) * ((1 - fi) * light.at<double>(gj, gi) + fi * light.at<double>(gj, gi + 1)) +
           fj * ((1 - fi) * light.at<double>(gj + 1, gi) + fi * light.at<double>(gj + 1, gi + 1));
-      const Eigen::Vector2d ab(patch.a0 + (i + 0.5) / na * la, patch.b0 + (j + 0.5) / nb * lb);
-      const Eigen::Vector3d albedo = Albedo(*patch.texture, patch.seed, ab);
+      const Eigen::Vector3d& albedo = albedos[i];
       if (options_.colour) {
         for (int c = 0; c < 3; ++c) row[3 * i + c] = cv::saturate_cast<std::uint8_t>(e * albedo[c]);
       } else {

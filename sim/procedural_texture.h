@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -19,5 +21,35 @@ double ValueNoise(double x, double y, std::uint64_t seed);
 // height). `seed` tells surfaces apart.
 Eigen::Vector3d Albedo(const SurfaceTexture& texture, std::uint64_t seed,
                        const Eigen::Vector2d& ab);
+
+// Albedo over a grid, row by row: Row(b, out) gives out[i] = Albedo(texture, seed, {a[i], b}),
+// the same values. What each pattern computes from a alone (its lattice cells, fractions and
+// fades, a ripple) is computed once per column, and from b alone once per row, instead of at
+// every texel: baking asks for a patch's texels row by row.
+class AlbedoGrid {
+ public:
+  AlbedoGrid(const SurfaceTexture& texture, std::uint64_t seed, std::span<const double> a);
+  void Row(double b, std::span<Eigen::Vector3d> out) const;
+
+  // One coordinate's floor and faded fraction on the noise lattice.
+  struct Lattice {
+    std::int64_t cell = 0;
+    double fade = 0.0;
+  };
+  // What a pattern needs of one coordinate (along a or b); which fields hold what depends on
+  // the pattern (procedural_texture.cc, AxisOf).
+  struct Axis {
+    double value = 0.0;       // the coordinate itself, metres
+    std::int64_t cell = 0;    // a tile's, a plank row's or a speckle's index
+    double offset = 0.0;      // the position within that tile or row
+    double ripple = 0.0;      // cardboard's ridges
+    Lattice octaves[3][3]{};  // up to three fractal noises, three octaves each
+  };
+
+ private:
+  const SurfaceTexture& texture_;
+  std::uint64_t seed_;
+  std::vector<Axis> columns_;
+};
 
 }  // namespace otslam::sim
