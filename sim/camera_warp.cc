@@ -46,6 +46,28 @@ void FixedPointMaps(const cv::Mat& rays, const camera::CameraModel& pinhole, cv:
 
 // Whether every bilinear read of map1 (its pixel, the next one right and down) lies inside a
 // width x height image: what cv::remap calls inliers, which it reads without the border.
+// CameraWarp::block_lo and block_hi of `map1`.
+void BlockBounds(const cv::Mat& map1, cv::Mat& lo, cv::Mat& hi) {
+  constexpr int kBlock = CameraWarp::kBoundsBlock;
+  const int blocks = map1.cols / kBlock;
+  lo.create(map1.rows, blocks, CV_16SC2);
+  hi.create(map1.rows, blocks, CV_16SC2);
+  for (int v = 0; v < map1.rows; ++v) {
+    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
+    for (int b = 0; b < blocks; ++b) {
+      cv::Vec2s l = row[b * kBlock], h = l;
+      for (int u = b * kBlock + 1; u < (b + 1) * kBlock; ++u) {
+        for (int c = 0; c < 2; ++c) {
+          l[c] = std::min(l[c], row[u][c]);
+          h[c] = std::max(h[c], row[u][c]);
+        }
+      }
+      lo.at<cv::Vec2s>(v, b) = l;
+      hi.at<cv::Vec2s>(v, b) = h;
+    }
+  }
+}
+
 bool ReadsInside(const cv::Mat& map1, int width, int height) {
   for (int v = 0; v < map1.rows; ++v) {
     const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
@@ -204,6 +226,7 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
     }
     FixedPointMaps(fine_rays, warp.pinhole, warp.map1, warp.map2);
     warp.reads_inside = ReadsInside(warp.map1, warp.pinhole.width, warp.pinhole.height);
+    BlockBounds(warp.map1, warp.block_lo, warp.block_hi);
   }
   return warps;
 }
@@ -232,23 +255,33 @@ cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
   if (map1.empty()) return output;  // the pinhole is the output
   if (output.empty()) return {};
   // map1 holds each output pixel's bilinear read's top-left pixel; it reads that and the next.
-  // Four pixels' (x, y) pairs at a time, x in the even lanes and y in the odd ones (a photo asks
-  // for every marker region's rectangle: scalar, this was 1 % of a simulated run).
+  // Along each row: map1's pairs up to the first whole block, the blocks' bounds, map1's pairs
+  // after the last; four (x, y) pairs at a time, x in the even lanes and y in the odd ones.
   cv::v_int16x8 lo = cv::v_setall_s16(SHRT_MAX), hi = cv::v_setall_s16(SHRT_MIN);
   int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
-  for (int v = output.y; v < output.y + output.height; ++v) {
-    const short* row = map1.ptr<short>(v, output.x);
-    int u = 0;
-    for (; u + 4 <= output.width; u += 4) {
-      const cv::v_int16x8 pairs = cv::v_load(row + 2 * u);
-      lo = cv::v_min(lo, pairs);
-      hi = cv::v_max(hi, pairs);
+  auto scan = [&](const short* lows, const short* highs, int pairs) {
+    int k = 0;
+    for (; k + 4 <= pairs; k += 4) {
+      lo = cv::v_min(lo, cv::v_load(lows + 2 * k));
+      hi = cv::v_max(hi, cv::v_load(highs + 2 * k));
     }
-    for (; u < output.width; ++u) {
-      x_lo = std::min<int>(x_lo, row[2 * u]);
-      x_hi = std::max<int>(x_hi, row[2 * u]);
-      y_lo = std::min<int>(y_lo, row[2 * u + 1]);
-      y_hi = std::max<int>(y_hi, row[2 * u + 1]);
+    for (; k < pairs; ++k) {
+      x_lo = std::min<int>(x_lo, lows[2 * k]);
+      y_lo = std::min<int>(y_lo, lows[2 * k + 1]);
+      x_hi = std::max<int>(x_hi, highs[2 * k]);
+      y_hi = std::max<int>(y_hi, highs[2 * k + 1]);
+    }
+  };
+  const int u0 = output.x, u1 = output.x + output.width;
+  const int b0 = (u0 + kBoundsBlock - 1) / kBoundsBlock, b1 = u1 / kBoundsBlock;
+  for (int v = output.y; v < output.y + output.height; ++v) {
+    const short* row = map1.ptr<short>(v);
+    if (b0 < b1) {
+      scan(row + 2 * u0, row + 2 * u0, b0 * kBoundsBlock - u0);
+      scan(block_lo.ptr<short>(v, b0), block_hi.ptr<short>(v, b0), b1 - b0);
+      scan(row + 2 * b1 * kBoundsBlock, row + 2 * b1 * kBoundsBlock, u1 - b1 * kBoundsBlock);
+    } else {
+      scan(row + 2 * u0, row + 2 * u0, u1 - u0);
     }
   }
   alignas(16) short lows[8], highs[8];

@@ -27,6 +27,11 @@ struct CameraWarp {
   // Whether every pixel's bilinear read (map1's pixel, the next one right and down) lies inside
   // the pinhole image: grey images are then resampled by our own loop instead of cv::remap.
   bool reads_inside = false;
+  // map1 in blocks of kBoundsBlock pixels along each row: the least (block_lo) and the largest
+  // (block_hi) x and y of each block's reads, for PinholeRectFor (a photo asks for every marker
+  // region's rectangle; reading all of map1's pairs there was 1 % of a simulated run).
+  static constexpr int kBoundsBlock = 16;
+  cv::Mat block_lo, block_hi;  // CV_16SC2, map1's rows by its columns / kBoundsBlock
 
   // The distorted image at `supersampling` times the camera's size from the pinhole image (same
   // type); `border` fills rays the pinhole image misses (none, by construction, unless the lens

@@ -415,14 +415,16 @@ TEST(CameraWarp, GreyResamplingGivesRemapsPixels) {
 TEST(CameraWarp, PinholeRectForHoldsEveryReadOfTheRegion) {
   // The smallest rectangle of the pinhole image holding each output pixel's read (map1's pixel
   // and the next right and down), clipped to the image: regions of every width modulo four (the
-  // vectorised loop's tail), at the edges and at the folded bottom-right corner.
+  // vectorised loop's tail), within one of map1's blocks of bounds or across several, aligned
+  // to them or not, at the edges and at the folded bottom-right corner.
   const camera::CameraModel camera = camera::ThesisCamera();
   const int supersamplings[] = {1, 2};
   for (const CameraWarp& warp : MakeCameraWarps(camera, supersamplings)) {
     const int w = warp.map1.cols, h = warp.map1.rows;
     for (const cv::Rect& region :
          {cv::Rect(101, 37, 77, 45), cv::Rect(0, 0, 1, 1), cv::Rect(5, 9, 2, 30),
-          cv::Rect(w - 3, h - 40, 3, 40), cv::Rect(0, 0, w, h), cv::Rect(w - 64, h - 64, 64, 64)}) {
+          cv::Rect(w - 3, h - 40, 3, 40), cv::Rect(0, 0, w, h), cv::Rect(w - 64, h - 64, 64, 64),
+          cv::Rect(16, 20, 32, 8), cv::Rect(15, 20, 18, 8), cv::Rect(17, 20, 47, 8)}) {
       int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
       for (int v = region.y; v < region.br().y; ++v) {
         for (int u = region.x; u < region.br().x; ++u) {
