@@ -174,9 +174,12 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
   // ray of the nearest pixel inward that has one.
   cv::Mat rays(camera.height, camera.width, CV_32FC2);
   cv::Mat valid(camera.height, camera.width, CV_8U);
+  std::vector<Eigen::Vector2d> pixels(camera.width), row_rays(camera.width);
   for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) pixels[u] = {u, v};
+    camera.Undistort(pixels, row_rays);
     for (int u = 0; u < camera.width; ++u) {
-      const Eigen::Vector2d xy = camera.Undistort({u, v});
+      const Eigen::Vector2d& xy = row_rays[u];
       const bool ok =
           xy.allFinite() && (camera.Project({xy.x(), xy.y(), 1.0}) - Eigen::Vector2d(u, v)).norm() <
                                 kMaxReprojectionPx;

@@ -28,6 +28,32 @@ Eigen::Vector2d Distort(const std::array<double, 5>& d, const Eigen::Vector2d& x
           y * radial + d[2] * (r2 + 2.0 * y * y) + 2.0 * d[3] * x * y};
 }
 
+// Undistort of N pixels, their iterations interleaved: each pixel's is a chain of dependent
+// steps, and N chains side by side keep the core's pipelines full. Each pixel takes the steps it
+// would take alone (the same values).
+template <int N>
+void UndistortLanes(const CameraModel& c, const Eigen::Vector2d* pixels, Eigen::Vector2d* rays) {
+  Eigen::Vector2d target[N];
+  bool done[N];
+  for (int k = 0; k < N; ++k) {
+    target[k] = {(pixels[k].x() - c.cx) / c.fx, (pixels[k].y() - c.cy) / c.fy};
+    rays[k] = target[k];
+    done[k] = false;
+  }
+  // Fixed-point iteration as in cv::undistortPoints, refined by a few Newton-like corrections.
+  for (int i = 0; i < 30; ++i) {
+    bool all_done = true;
+    for (int k = 0; k < N; ++k) {
+      if (done[k]) continue;
+      const Eigen::Vector2d error = Distort(c.distortion, rays[k]) - target[k];
+      rays[k] -= error;
+      done[k] = error.squaredNorm() < 1e-24;
+      all_done = all_done && done[k];
+    }
+    if (all_done) break;
+  }
+}
+
 }  // namespace
 
 Eigen::Vector2d CameraModel::Project(const Eigen::Vector3d& p) const {
@@ -37,15 +63,17 @@ Eigen::Vector2d CameraModel::Project(const Eigen::Vector3d& p) const {
 }
 
 Eigen::Vector2d CameraModel::Undistort(const Eigen::Vector2d& pixel) const {
-  const Eigen::Vector2d target((pixel.x() - cx) / fx, (pixel.y() - cy) / fy);
-  // Fixed-point iteration as in cv::undistortPoints, refined by a few Newton-like corrections.
-  Eigen::Vector2d xy = target;
-  for (int i = 0; i < 30; ++i) {
-    const Eigen::Vector2d error = Distort(distortion, xy) - target;
-    xy -= error;
-    if (error.squaredNorm() < 1e-24) break;
-  }
+  Eigen::Vector2d xy;
+  UndistortLanes<1>(*this, &pixel, &xy);
   return xy;
+}
+
+void CameraModel::Undistort(std::span<const Eigen::Vector2d> pixels,
+                            std::span<Eigen::Vector2d> rays) const {
+  assert(rays.size() == pixels.size());
+  size_t i = 0;
+  for (; i + 2 <= pixels.size(); i += 2) UndistortLanes<2>(*this, &pixels[i], &rays[i]);
+  for (; i < pixels.size(); ++i) UndistortLanes<1>(*this, &pixels[i], &rays[i]);
 }
 
 CameraModel CameraModel::ScaledTo(int new_width, int new_height) const {

@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <span>
 #include <string>
 
 namespace otslam::camera {
@@ -27,6 +28,9 @@ struct CameraModel {
   Eigen::Vector2d Project(const Eigen::Vector3d& p) const;
   // Distorted pixel to the normalised ray (x/z, y/z) by iterative inversion.
   Eigen::Vector2d Undistort(const Eigen::Vector2d& pixel) const;
+  // Undistort of each of `pixels` into `rays` (the same size), the same values, about twice as
+  // fast: two pixels' iterations at a time (a lens map inverts every pixel of an image).
+  void Undistort(std::span<const Eigen::Vector2d> pixels, std::span<Eigen::Vector2d> rays) const;
 
   // The same lens at another resolution (K scales with the image; distortion is unchanged).
   CameraModel ScaledTo(int new_width, int new_height) const;

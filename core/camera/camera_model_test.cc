@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
 
@@ -32,6 +34,29 @@ TEST(CameraModel, UndistortInvertsProject) {
       EXPECT_NEAR(ray.x(), x, 1e-9);
       EXPECT_NEAR(ray.y(), y, 1e-9);
     }
+  }
+}
+
+TEST(CameraModel, UndistortOfManyPixelsGivesUndistortsValues) {
+  // Pairs whose iterations end at different steps (the centre beside the folded bottom-right
+  // corner, where they run longest), whole rows and an odd count (the last pixel alone): the
+  // same bits as one pixel at a time.
+  const CameraModel model = ThesisCamera();
+  std::vector<Eigen::Vector2d> pixels = {{320, 240}, {639, 479}, {639, 479}, {320, 240}};
+  for (int v : {0, 241, 479}) {
+    for (int u = 0; u < model.width; u += 3) pixels.emplace_back(u, v);
+  }
+  pixels.emplace_back(637.5, 478.25);
+  ASSERT_EQ(pixels.size() % 2, 1u);
+  std::vector<Eigen::Vector2d> rays(pixels.size());
+  model.Undistort(pixels, rays);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const Eigen::Vector2d alone = model.Undistort(pixels[i]);
+    // Bits, not values: the iteration diverges to NaN where the lens folds.
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(rays[i].x()), std::bit_cast<std::uint64_t>(alone.x()))
+        << pixels[i].transpose();
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(rays[i].y()), std::bit_cast<std::uint64_t>(alone.y()))
+        << pixels[i].transpose();
   }
 }
 
