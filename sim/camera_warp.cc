@@ -46,6 +46,28 @@ void FixedPointMaps(const cv::Mat& rays, const camera::CameraModel& pinhole, cv:
 
 // Whether every bilinear read of map1 (its pixel, the next one right and down) lies inside a
 // width x height image: what cv::remap calls inliers, which it reads without the border.
+// CameraWarp::block_lo and block_hi of `map1`.
+void BlockBounds(const cv::Mat& map1, cv::Mat& lo, cv::Mat& hi) {
+  constexpr int kBlock = CameraWarp::kBoundsBlock;
+  const int blocks = map1.cols / kBlock;
+  lo.create(map1.rows, blocks, CV_16SC2);
+  hi.create(map1.rows, blocks, CV_16SC2);
+  for (int v = 0; v < map1.rows; ++v) {
+    const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
+    for (int b = 0; b < blocks; ++b) {
+      cv::Vec2s l = row[b * kBlock], h = l;
+      for (int u = b * kBlock + 1; u < (b + 1) * kBlock; ++u) {
+        for (int c = 0; c < 2; ++c) {
+          l[c] = std::min(l[c], row[u][c]);
+          h[c] = std::max(h[c], row[u][c]);
+        }
+      }
+      lo.at<cv::Vec2s>(v, b) = l;
+      hi.at<cv::Vec2s>(v, b) = h;
+    }
+  }
+}
+
 bool ReadsInside(const cv::Mat& map1, int width, int height) {
   for (int v = 0; v < map1.rows; ++v) {
     const cv::Vec2s* row = map1.ptr<cv::Vec2s>(v);
@@ -152,9 +174,12 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
   // ray of the nearest pixel inward that has one.
   cv::Mat rays(camera.height, camera.width, CV_32FC2);
   cv::Mat valid(camera.height, camera.width, CV_8U);
+  std::vector<Eigen::Vector2d> pixels(camera.width), row_rays(camera.width);
   for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) pixels[u] = {u, v};
+    camera.Undistort(pixels, row_rays);
     for (int u = 0; u < camera.width; ++u) {
-      const Eigen::Vector2d xy = camera.Undistort({u, v});
+      const Eigen::Vector2d& xy = row_rays[u];
       const bool ok =
           xy.allFinite() && (camera.Project({xy.x(), xy.y(), 1.0}) - Eigen::Vector2d(u, v)).norm() <
                                 kMaxReprojectionPx;
@@ -204,6 +229,7 @@ std::vector<CameraWarp> MakeCameraWarps(const camera::CameraModel& camera,
     }
     FixedPointMaps(fine_rays, warp.pinhole, warp.map1, warp.map2);
     warp.reads_inside = ReadsInside(warp.map1, warp.pinhole.width, warp.pinhole.height);
+    BlockBounds(warp.map1, warp.block_lo, warp.block_hi);
   }
   return warps;
 }
@@ -230,33 +256,46 @@ bool CameraWarp::FastPath(const cv::Mat& pinhole_image) const {
 
 cv::Rect CameraWarp::PinholeRectFor(const cv::Rect& output) const {
   if (map1.empty()) return output;  // the pinhole is the output
+  if (output.empty()) return {};
   // map1 holds each output pixel's bilinear read's top-left pixel; it reads that and the next.
-  // Eight pixels' x and y at a time (a region at 2x2 has tens of thousands of pixels).
-  cv::v_int16x8 x_lo8 = cv::v_setall_s16(SHRT_MAX), x_hi8 = cv::v_setall_s16(SHRT_MIN);
-  cv::v_int16x8 y_lo8 = x_lo8, y_hi8 = x_hi8;
-  int x_lo = SHRT_MAX, x_hi = SHRT_MIN, y_lo = SHRT_MAX, y_hi = SHRT_MIN;
-  for (int v = output.y; v < output.y + output.height; ++v) {
-    const short* row = map1.ptr<short>(v) + 2 * output.x;
-    int u = 0;
-    for (; u + 8 <= output.width; u += 8) {
-      cv::v_int16x8 x, y;
-      cv::v_load_deinterleave(row + 2 * u, x, y);
-      x_lo8 = cv::v_min(x_lo8, x);
-      x_hi8 = cv::v_max(x_hi8, x);
-      y_lo8 = cv::v_min(y_lo8, y);
-      y_hi8 = cv::v_max(y_hi8, y);
+  // Along each row: map1's pairs up to the first whole block, the blocks' bounds, map1's pairs
+  // after the last; four (x, y) pairs at a time, x in the even lanes and y in the odd ones.
+  cv::v_int16x8 lo = cv::v_setall_s16(SHRT_MAX), hi = cv::v_setall_s16(SHRT_MIN);
+  int x_lo = INT_MAX, x_hi = INT_MIN, y_lo = INT_MAX, y_hi = INT_MIN;
+  auto scan = [&](const short* lows, const short* highs, int pairs) {
+    int k = 0;
+    for (; k + 4 <= pairs; k += 4) {
+      lo = cv::v_min(lo, cv::v_load(lows + 2 * k));
+      hi = cv::v_max(hi, cv::v_load(highs + 2 * k));
     }
-    for (; u < output.width; ++u) {
-      x_lo = std::min<int>(x_lo, row[2 * u]);
-      x_hi = std::max<int>(x_hi, row[2 * u]);
-      y_lo = std::min<int>(y_lo, row[2 * u + 1]);
-      y_hi = std::max<int>(y_hi, row[2 * u + 1]);
+    for (; k < pairs; ++k) {
+      x_lo = std::min<int>(x_lo, lows[2 * k]);
+      y_lo = std::min<int>(y_lo, lows[2 * k + 1]);
+      x_hi = std::max<int>(x_hi, highs[2 * k]);
+      y_hi = std::max<int>(y_hi, highs[2 * k + 1]);
+    }
+  };
+  const int u0 = output.x, u1 = output.x + output.width;
+  const int b0 = (u0 + kBoundsBlock - 1) / kBoundsBlock, b1 = u1 / kBoundsBlock;
+  for (int v = output.y; v < output.y + output.height; ++v) {
+    const short* row = map1.ptr<short>(v);
+    if (b0 < b1) {
+      scan(row + 2 * u0, row + 2 * u0, b0 * kBoundsBlock - u0);
+      scan(block_lo.ptr<short>(v, b0), block_hi.ptr<short>(v, b0), b1 - b0);
+      scan(row + 2 * b1 * kBoundsBlock, row + 2 * b1 * kBoundsBlock, u1 - b1 * kBoundsBlock);
+    } else {
+      scan(row + 2 * u0, row + 2 * u0, u1 - u0);
     }
   }
-  x_lo = std::min<int>(x_lo, cv::v_reduce_min(x_lo8));
-  x_hi = std::max<int>(x_hi, cv::v_reduce_max(x_hi8));
-  y_lo = std::min<int>(y_lo, cv::v_reduce_min(y_lo8));
-  y_hi = std::max<int>(y_hi, cv::v_reduce_max(y_hi8));
+  alignas(16) short lows[8], highs[8];
+  cv::v_store_aligned(lows, lo);
+  cv::v_store_aligned(highs, hi);
+  for (int k = 0; k < 8; k += 2) {
+    x_lo = std::min<int>(x_lo, lows[k]);
+    y_lo = std::min<int>(y_lo, lows[k + 1]);
+    x_hi = std::max<int>(x_hi, highs[k]);
+    y_hi = std::max<int>(y_hi, highs[k + 1]);
+  }
   return cv::Rect(x_lo, y_lo, x_hi - x_lo + 2, y_hi - y_lo + 2) &
          cv::Rect(0, 0, pinhole.width, pinhole.height);
 }
