@@ -1,0 +1,103 @@
+// The second pass's edge points on a short, nearly axis-aligned side whose pixels are the exact
+// box filter of the ink, as a camera's are: the fitted line must not turn with the edge's phase
+// against the pixel grid.
+#include "core/markers/edge_lines.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+namespace otslam::markers {
+namespace {
+
+constexpr double kDark = 40.0, kLight = 220.0;
+
+camera::CameraModel Pinhole(int width, int height) {
+  camera::CameraModel camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = 400.0;
+  camera.cx = width / 2.0;
+  camera.cy = height / 2.0;
+  return camera;
+}
+
+// Ink below the line y = y0 + slope (x - x0) (pixel centres at integers, y down), each pixel the
+// mean of the ink over its cell (the integral of the clamped height of ink in each column of
+// the cell, by the midpoint rule at 1/256 pixel), rounded to grey levels.
+cv::Mat BoxFilteredHalfPlane(int width, int height, double x0, double y0, double slope) {
+  constexpr int kColumns = 256;
+  cv::Mat grey(height, width, CV_8UC1);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      double ink = 0.0;
+      for (int k = 0; k < kColumns; ++k) {
+        const double x = i - 0.5 + (k + 0.5) / kColumns;
+        ink += std::clamp(j + 0.5 - (y0 + slope * (x - x0)), 0.0, 1.0);
+      }
+      ink /= kColumns;
+      grey.at<uint8_t>(j, i) = cv::saturate_cast<uint8_t>(kLight - ink * (kLight - kDark));
+    }
+  }
+  return grey;
+}
+
+struct Lean {
+  double worst_end_px = 0.0;  // largest distance of a true end from the fitted line
+  int fitted = 0;
+};
+
+// A side of 24 px at `angle_deg` from the x axis (or, `transposed`, from the y axis), fitted
+// from its true ends at eight phases an eighth of a pixel apart.
+Lean FitShortSide(double angle_deg, bool transposed) {
+  constexpr int kWidth = 80, kHeight = 48;
+  constexpr double kLengthPx = 24.0, kMarginPx = 2.0;
+  const double slope = std::tan(angle_deg * M_PI / 180.0);
+  Lean lean;
+  for (int phase = 0; phase < 8; ++phase) {
+    const double x0 = 28.3, y0 = 24.0 + phase / 8.0;
+    cv::Mat grey = BoxFilteredHalfPlane(kWidth, kHeight, x0, y0, slope);
+    Eigen::Vector2d a(x0, y0),
+        b(x0 + kLengthPx / std::hypot(1.0, slope), y0 + slope * kLengthPx / std::hypot(1.0, slope));
+    camera::CameraModel camera = Pinhole(kWidth, kHeight);
+    bool dark_on_left = false;  // a -> b runs right: the ink below is on its right
+    if (transposed) {
+      cv::transpose(grey, grey);
+      camera = Pinhole(kHeight, kWidth);
+      a = a.reverse().eval();
+      b = b.reverse().eval();
+      dark_on_left = true;  // the mirror swaps the sides
+    }
+    const UndistortionGrid grid(camera, 8);
+    const std::optional<EdgeLine> line =
+        FitEdgeLine(grey, grid, a, b, dark_on_left, kMarginPx, kMarginPx, EdgeFitOptions{});
+    if (!line) continue;
+    ++lean.fitted;
+    for (const Eigen::Vector2d& end : {a, b}) {
+      const Eigen::Vector2d xy((end.x() - camera.cx) / camera.fx,
+                               (end.y() - camera.cy) / camera.fy);
+      lean.worst_end_px =
+          std::max(lean.worst_end_px, std::abs(line->normal.dot(xy) - line->offset) * camera.fx);
+    }
+  }
+  return lean;
+}
+
+// Interpolated profiles along the normal put the ends of such a side up to 0.05 px off in
+// opposite directions (session 14); sums along the pixel grid keep them within 0.01 px, the
+// grey levels' rounding included.
+TEST(EdgeLines, ShortBoxFilteredSideDoesNotLeanWithPhase) {
+  for (const bool transposed : {false, true}) {
+    for (const double angle_deg : {-3.0, 1.0, 2.0, 8.0, 30.0}) {
+      const Lean lean = FitShortSide(angle_deg, transposed);
+      SCOPED_TRACE(testing::Message() << angle_deg << " degrees, transposed " << transposed);
+      EXPECT_EQ(lean.fitted, 8);
+      EXPECT_LT(lean.worst_end_px, 0.01);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace otslam::markers
