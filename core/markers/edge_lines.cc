@@ -104,14 +104,43 @@ bool ProfileInside(const cv::Mat& grey, const Eigen::Vector2d& centre,
          std::max(lo.x(), hi.x()) <= grey.cols - 1.0 && std::max(lo.y(), hi.y()) <= grey.rows - 1.0;
 }
 
+// Where a step from dark to light lies along the profile through `centre` in direction
+// `to_light`, from the area between the profile and its light level over +-half_px: for a step
+// at c, the integral of (light - I) / (light - dark) over [-h, h] is c + h whatever the blur.
+// Unlike the mid-grey crossing of interpolated samples, which leans toward pixel centres by up to
+// a tenth of a pixel and so turns a nearly axis-aligned edge toward the axis (a 10 cm marker
+// seen frontally at 1 m then looked 3 degrees turned), the area has no such bias. The levels are
+// the means of the profile's two ends; nullopt when they are not at least `min_step` apart.
+std::optional<double> StepByArea(const cv::Mat& grey, const Eigen::Vector2d& centre,
+                                 const Eigen::Vector2d& to_light, double half_px, double min_step) {
+  constexpr double kStep = 0.25;  // pixels; the trapezoid rule on bilinear samples
+  constexpr int kMaxSamples = 65;
+  const int n = std::min(kMaxSamples, 2 * static_cast<int>(std::lround(half_px / kStep)) + 1);
+  if (n < 5) return std::nullopt;  // each level is the mean of two samples
+  const double h = (n - 1) / 2 * kStep;
+  double profile[kMaxSamples];
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d p = centre + (k * kStep - h) * to_light;
+    profile[k] = Sample(grey, p.x(), p.y());
+  }
+  const double dark = 0.5 * (profile[0] + profile[1]);
+  const double light = 0.5 * (profile[n - 1] + profile[n - 2]);
+  if (!(light - dark >= min_step)) return std::nullopt;
+  double area = 0.0;
+  for (int k = 0; k < n; ++k) {
+    area += (k == 0 || k == n - 1 ? 0.5 : 1.0) * (light - profile[k]);
+  }
+  return area * kStep / (light - dark) - h;
+}
+
 // Edge points (into `points`) from profiles across the segment a -> b, `to_light` pointing from
-// the dark side to the light side: where each profile crosses the mid-grey between its dark and
-// light extremes around the steepest rise. They place the first line, which need only be good
-// to a few tenths of a pixel.
+// the dark side to the light side. Each profile's edge is first where it crosses the mid-grey
+// between its dark and light extremes around the steepest rise; with `area_half_px` > 0 it is
+// then refined by StepByArea over that half-width about the crossing.
 void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::Vector2d& a,
                 const Eigen::Vector2d& b, const Eigen::Vector2d& to_light, double margin_a_px,
                 double margin_b_px, double search_px, double spacing_px, double min_gradient,
-                std::vector<EdgePoint>* points_out) {
+                double area_half_px, std::vector<EdgePoint>* points_out) {
   std::vector<EdgePoint>& points = *points_out;
   points.clear();
   const double length = (b - a).norm();
@@ -152,7 +181,17 @@ void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::
     while (j > 0 && profile[j] > mid) --j;
     while (j + 1 < count - 1 && profile[j + 1] <= mid) ++j;
     if (!(profile[j] <= mid && profile[j + 1] > mid)) continue;
-    const double offset = (j + (mid - profile[j]) / (profile[j + 1] - profile[j]) - half) * kStep;
+    double offset = (j + (mid - profile[j]) / (profile[j + 1] - profile[j]) - half) * kStep;
+    if (area_half_px > 0.0) {
+      const Eigen::Vector2d at = base + offset * to_light;
+      // Where the window leaves the image or the ends are not the step's two levels (another
+      // edge in the window), the crossing stands.
+      const std::optional<double> step =
+          ProfileInside(grey, at, (area_half_px + 0.5) * to_light)
+              ? StepByArea(grey, at, to_light, area_half_px, 0.5 * (light - dark))
+              : std::nullopt;
+      if (step && std::abs(*step) <= 0.5) offset += *step;
+    }
     points.push_back({grid.Lookup(base + offset * to_light), light - dark});
   }
 }
@@ -312,12 +351,14 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const Eigen::Vector2d left(dir.y(), -dir.x());  // screen left of a -> b (y down)
   const Eigen::Vector2d to_light = dark_on_left ? Eigen::Vector2d(-left) : left;
   const double px_per_unit = grid.camera().fx;
-  // Pass 1 finds the edge near the coarse outline; pass 2 sums a strip per pixel row or column
-  // across the fitted line, each short enough to see nothing but this edge.
+  // Pass 1 finds the edge near the coarse outline; pass 2 samples across the fitted line, a
+  // profile per pixel, with short profiles that see nothing but this edge, each placed by area
+  // (half a pixel between profiles measured the same corners no better, at a sixth more time),
+  // or with `pixel_sums` a strip of pixels per row or column.
   thread_local std::vector<EdgePoint> points_buffer;  // kept between calls
   std::vector<EdgePoint>& points = points_buffer;
   SampleEdge(grey, grid, a, b, to_light, margin_a_px, margin_b_px, options.search_px,
-             options.coarse_spacing_px, options.min_gradient, &points);
+             options.coarse_spacing_px, options.min_gradient, 0.0, &points);
   const std::optional<EdgeLine> coarse = RobustLine(points, px_per_unit, 2.0 * options.max_rms_px);
   if (!coarse) return std::nullopt;
   const Eigen::Vector2d a2 = ProjectOntoLine(grid, *coarse, a);
@@ -325,8 +366,14 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const Eigen::Vector2d dir2 = (b2 - a2).normalized();
   const Eigen::Vector2d left2(dir2.y(), -dir2.x());
   const Eigen::Vector2d to_light2 = left2.dot(to_light) > 0.0 ? left2 : Eigen::Vector2d(-left2);
-  SampleEdgeByStrips(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px, options.search_px,
-                     options.strip_half_px, options.min_gradient, &points);
+  if (options.pixel_sums) {
+    SampleEdgeByStrips(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px, options.search_px,
+                       options.strip_half_px, options.min_gradient, &points);
+  } else {
+    SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
+               std::min(options.search_px, options.refine_search_px), 1.0, options.min_gradient,
+               options.area_half_px, &points);
+  }
   return RobustLine(points, px_per_unit, options.max_rms_px);
 }
 

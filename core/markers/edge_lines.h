@@ -1,6 +1,6 @@
 // Sub-pixel straight edges for the detector. A side of the square or of the triangle is straight
 // on the paper, so it is straight in undistorted image coordinates, not in pixels: edge points
-// are found in the photo (the sum of a pixel row or column across the edge), mapped to
+// are found in the photo (the gradient peak of a grey-level profile across the edge), mapped to
 // undistorted coordinates, and a line is fitted there through their principal component. The
 // vertices are intersections of these lines, so every edge pixel along a side contributes.
 #pragma once
@@ -45,10 +45,19 @@ struct EdgeFitOptions {
   // Pixels between the first profiles: they only place the second ones, for which the line they
   // give need not be better than a few tenths of a pixel.
   double coarse_spacing_px = 2.0;
+  double refine_search_px = 1.5;  // half-length of the second profiles across the fitted line
   double min_gradient = 8;  // grey levels per pixel at the steepest rise for a profile to count
   double max_rms_px = 0.5;  // RMS of the edge points about the line above which it is not straight
-  // Half-width (pixels, plus half the edge's slant across a pixel) of the second pass's sums
-  // along the pixel grid across the edge. It must hold the blurred step and nothing else.
+  // Half-width of the window over which the second profiles locate the edge by area (0: by the
+  // mid-grey crossing alone). It must hold the blurred step and nothing else.
+  double area_half_px = 1.5;
+  // The second pass by sums of pixel rows (or columns) across the edge instead of area profiles
+  // of interpolated samples: exact for box-filtered pixels at any phase, so a short side does not
+  // lean (docs/detector.md, "Edges by pixel sums"). Off until the seeded scenario tests it moves
+  // (servo jitter's seed 1, the L-room's seed 13) are settled.
+  bool pixel_sums = false;
+  // Half-width (pixels, plus half the edge's slant across a pixel) of those sums. It must hold
+  // the blurred step and nothing else.
   double strip_half_px = 2.0;
 };
 

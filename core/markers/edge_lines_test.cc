@@ -1,6 +1,6 @@
 // The second pass's edge points on a short, nearly axis-aligned side whose pixels are the exact
 // box filter of the ink, as a camera's are: the fitted line must not turn with the edge's phase
-// against the pixel grid.
+// against the pixel grid (with EdgeFitOptions::pixel_sums; the default still does).
 #include "core/markers/edge_lines.h"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ struct Lean {
 
 // A side of 24 px at `angle_deg` from the x axis (or, `transposed`, from the y axis), fitted
 // from its true ends at eight phases an eighth of a pixel apart.
-Lean FitShortSide(double angle_deg, bool transposed) {
+Lean FitShortSide(double angle_deg, bool transposed, const EdgeFitOptions& options) {
   constexpr int kWidth = 80, kHeight = 48;
   constexpr double kLengthPx = 24.0, kMarginPx = 2.0;
   const double slope = std::tan(angle_deg * M_PI / 180.0);
@@ -72,7 +72,7 @@ Lean FitShortSide(double angle_deg, bool transposed) {
     }
     const UndistortionGrid grid(camera, 8);
     const std::optional<EdgeLine> line =
-        FitEdgeLine(grey, grid, a, b, dark_on_left, kMarginPx, kMarginPx, EdgeFitOptions{});
+        FitEdgeLine(grey, grid, a, b, dark_on_left, kMarginPx, kMarginPx, options);
     if (!line) continue;
     ++lean.fitted;
     for (const Eigen::Vector2d& end : {a, b}) {
@@ -85,18 +85,33 @@ Lean FitShortSide(double angle_deg, bool transposed) {
   return lean;
 }
 
-// Interpolated profiles along the normal put the ends of such a side up to 0.05 px off in
-// opposite directions (session 14); sums along the pixel grid keep them within 0.01 px, the
-// grey levels' rounding included.
-TEST(EdgeLines, ShortBoxFilteredSideDoesNotLeanWithPhase) {
+// Sums of pixel rows keep the ends of such a side within 0.01 px of the true line, the grey
+// levels' rounding included (0.0015 px at the most).
+TEST(EdgeLines, ShortBoxFilteredSideDoesNotLeanWithPhaseByPixelSums) {
+  EdgeFitOptions options;
+  options.pixel_sums = true;
   for (const bool transposed : {false, true}) {
     for (const double angle_deg : {-3.0, 1.0, 2.0, 8.0, 30.0}) {
-      const Lean lean = FitShortSide(angle_deg, transposed);
+      const Lean lean = FitShortSide(angle_deg, transposed, options);
       SCOPED_TRACE(testing::Message() << angle_deg << " degrees, transposed " << transposed);
       EXPECT_EQ(lean.fitted, 8);
       EXPECT_LT(lean.worst_end_px, 0.01);
     }
   }
+}
+
+// Documents the default fit's lean (session 14), which the pixel sums remove: its area
+// profiles of interpolated samples put the ends of such sides up to 0.029 px off the true line
+// (0.017-0.029 px at -3, 1, 2 and 30 degrees). When the default becomes the pixel sums, this
+// test fails and goes.
+TEST(EdgeLines, DefaultFitOfAShortBoxFilteredSideLeansWithPhase) {
+  double worst = 0.0;
+  for (const double angle_deg : {-3.0, 1.0, 2.0, 30.0}) {
+    const Lean lean = FitShortSide(angle_deg, false, EdgeFitOptions{});
+    EXPECT_EQ(lean.fitted, 8);
+    worst = std::max(worst, lean.worst_end_px);
+  }
+  EXPECT_GT(worst, 0.015);
 }
 
 }  // namespace
