@@ -51,6 +51,14 @@ struct EdgeFitOptions {
   // Half-width of the window over which the second profiles locate the edge by area (0: by the
   // mid-grey crossing alone). It must hold the blurred step and nothing else.
   double area_half_px = 1.5;
+  // The second pass by sums of pixel rows (or columns) across the edge instead of area profiles
+  // of interpolated samples: exact for box-filtered pixels at any phase, so a short side does not
+  // lean (docs/detector.md, "Edges by pixel sums"). Off until the seeded scenario tests it moves
+  // (servo jitter's seed 1, the L-room's seed 13) are settled.
+  bool pixel_sums = false;
+  // Half-width (pixels, plus half the edge's slant across a pixel) of those sums. It must hold
+  // the blurred step and nothing else.
+  double strip_half_px = 2.0;
 };
 
 // Fits the edge that runs near the segment from `a` to `b` (full-resolution pixels), with the
