@@ -2,16 +2,30 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <bit>
 #include <cstdint>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
+#include <string>
 
 #include "core/io/input_error.h"
 
 namespace otslam::camera {
 namespace {
+
+// `name` in a folder of this test's own: ctest runs tests at once (CameraModel.BadFilesNameTheKey
+// and MultiChannelMatricesAreRejected once wrote one file together and read each other's), and
+// other checkouts on the machine may run the same tests.
+std::filesystem::path ScratchFile(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("otslam_camera_" +
+                    std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                    "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
 
 TEST(CameraModel, ProjectMatchesOpenCV) {
   const CameraModel model = ThesisCamera();
@@ -71,7 +85,7 @@ TEST(CameraModel, ScaledKeepsTheSameRays) {
 }
 
 TEST(CameraModel, SaveLoadRoundTrip) {
-  const auto file = std::filesystem::temp_directory_path() / "otslam_camera_test.yaml";
+  const auto file = ScratchFile("otslam_camera_test.yaml");
   const CameraModel model = ThesisCamera();
   SaveCameraModel(file, model);
   const CameraModel loaded = LoadCameraModel(file);
@@ -80,12 +94,12 @@ TEST(CameraModel, SaveLoadRoundTrip) {
   EXPECT_DOUBLE_EQ(loaded.fx, model.fx);
   EXPECT_DOUBLE_EQ(loaded.cy, model.cy);
   EXPECT_EQ(loaded.distortion, model.distortion);
-  std::filesystem::remove(file);
+  std::filesystem::remove_all(file.parent_path());
 }
 
 // The message LoadCameraModel gives for a file of `text`.
 std::string LoadError(const std::string& text) {
-  const auto file = std::filesystem::temp_directory_path() / "otslam_camera_bad.yaml";
+  const auto file = ScratchFile("otslam_camera_bad.yaml");
   std::ofstream(file) << text;
   std::string message = "no error";
   try {
@@ -93,7 +107,7 @@ std::string LoadError(const std::string& text) {
   } catch (const io::InputError& e) {
     message = e.what();
   }
-  std::filesystem::remove(file);
+  std::filesystem::remove_all(file.parent_path());
   return message;
 }
 

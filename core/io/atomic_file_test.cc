@@ -1,9 +1,11 @@
 #include "core/io/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
+#include <string>
 
 namespace otslam::io {
 namespace {
@@ -16,7 +18,9 @@ std::string Read(const std::filesystem::path& p) {
 }
 
 TEST(WriteFileAtomically, ReplacesContentsAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "otslam_atomic_test";
+  // Its own folder: other checkouts on the machine may run this test at once.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("otslam_atomic_test_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   WriteFileAtomically(dir / "map.json", "first");
