@@ -195,14 +195,6 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const camera::CameraModel camera =
       scenario.camera ? camera::LoadCameraModel(*scenario.camera) : camera::ThesisCamera();
 
-  hal::Result<std::unique_ptr<hal::Robot>> opened =
-      backends.Open(request.backend, BackendOptionsOf(request));
-  if (!opened.ok()) {
-    std::fprintf(stderr, "otslam: run: %s\n", opened.status().ToString().c_str());
-    return kExitBadInput;
-  }
-  hal::Robot& robot = **opened;
-
   const fs::path map_file = out / "map.json";
   const bool resumed = request.resume && fs::exists(map_file);
   map::MarkerMap the_map =
@@ -214,66 +206,85 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
       resumed && !the_map.Photos().empty() ? the_map.Photos().back().stop + 1 : 0;
   ProgressBar progress(request.progress, scenario.explore.loop_evasions);
 
-  const markers::DetectorOptions detector_options = markers::DefaultDetectorOptions();
-  explore::Explorer explorer(
-      robot,
-      [&](const cv::Mat& image) {
-        try {
-          return markers::DetectMarkers(image, camera, detector_options);
-        } catch (const std::invalid_argument& e) {  // photos of another shape than the camera's
-          throw io::InputError(
-              scenario.camera.value_or(scenario.file), 0,
-              scenario.camera ? "image_width" : "mission.camera",
-              std::string("expected a calibration of the robot's camera: ") + e.what());
-        }
-      },
-      [&](const explore::PhotoRecord& p) {
-        photos.push_back(p);
-        std::vector<map::Association> associations;
-        if (p.localised()) {
-          map::PhotoRecord record;
-          record.number = p.number;
-          record.robot = p.base;
-          record.pan_rad = p.pan_rad;
-          record.turns = p.evasions;
-          record.stop = stop_offset + p.stop;
-          record.detections = p.detections;
-          if (the_map.HasOrigin()) {
-            associations = the_map.AddPhoto(std::move(record));
-          } else if (p.origin) {
-            associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.origin));
-          }
-        }
-        the_map.set_client_state(
-            {{"scenario", scenario.name}, {"last_photo", p.number}, {"evasions", p.evasions}});
-        map_saver.Save(the_map);
-        progress.Show(p.evasions, p.number, p.stamp_s, explore::PoseSourceName(p.source));
-        std::vector<size_t> first_seen;
-        for (const map::Association& a : associations) {
-          if (a.kind == map::Association::Kind::kCandidate) first_seen.push_back(a.detection);
-        }
-        return first_seen;
-      },
-      scenario.explore);
-  explorer.SetKnownMarkers([&] {
-    std::vector<localise::KnownMarker> known;
-    for (const map::MarkerNode& node : the_map.Nodes()) {
-      known.push_back({node.key, node.id, node.T_map_marker});
+  // The robot lives only for the exploration: its ground truth is copied out and it is closed
+  // before the optimisation and the pictures, so that a simulated robot's renderer
+  // (framebuffers, textures, lens maps, noise table, tens of MB) is freed and what follows
+  // reuses that memory instead of touching new pages.
+  explore::ExploreSummary summary;
+  std::string backend_name;
+  std::optional<GroundTruth> truth;
+  {
+    hal::Result<std::unique_ptr<hal::Robot>> opened =
+        backends.Open(request.backend, BackendOptionsOf(request));
+    if (!opened.ok()) {
+      std::fprintf(stderr, "otslam: run: %s\n", opened.status().ToString().c_str());
+      return kExitBadInput;
     }
-    return known;
-  });
-  // Saved before the first photo: a run whose camera never answers still leaves a loadable
-  // (empty) map, as a run killed at any moment does.
-  if (!resumed) map_saver.Save(the_map);
-  if (resumed && the_map.HasOrigin()) {
-    explorer.SetOrigin(the_map.Origin().T_map_marker);
-    if (!the_map.Photos().empty()) explorer.SetFirstPhotoNumber(the_map.Photos().back().number + 1);
+    hal::Robot& robot = **opened;
+    const markers::DetectorOptions detector_options = markers::DefaultDetectorOptions();
+    explore::Explorer explorer(
+        robot,
+        [&](const cv::Mat& image) {
+          try {
+            return markers::DetectMarkers(image, camera, detector_options);
+          } catch (const std::invalid_argument& e) {  // photos of another shape than the camera's
+            throw io::InputError(
+                scenario.camera.value_or(scenario.file), 0,
+                scenario.camera ? "image_width" : "mission.camera",
+                std::string("expected a calibration of the robot's camera: ") + e.what());
+          }
+        },
+        [&](const explore::PhotoRecord& p) {
+          photos.push_back(p);
+          std::vector<map::Association> associations;
+          if (p.localised()) {
+            map::PhotoRecord record;
+            record.number = p.number;
+            record.robot = p.base;
+            record.pan_rad = p.pan_rad;
+            record.turns = p.evasions;
+            record.stop = stop_offset + p.stop;
+            record.detections = p.detections;
+            if (the_map.HasOrigin()) {
+              associations = the_map.AddPhoto(std::move(record));
+            } else if (p.origin) {
+              associations = the_map.AddFirstPhoto(std::move(record), static_cast<int>(*p.origin));
+            }
+          }
+          the_map.set_client_state(
+              {{"scenario", scenario.name}, {"last_photo", p.number}, {"evasions", p.evasions}});
+          map_saver.Save(the_map);
+          progress.Show(p.evasions, p.number, p.stamp_s, explore::PoseSourceName(p.source));
+          std::vector<size_t> first_seen;
+          for (const map::Association& a : associations) {
+            if (a.kind == map::Association::Kind::kCandidate) first_seen.push_back(a.detection);
+          }
+          return first_seen;
+        },
+        scenario.explore);
+    explorer.SetKnownMarkers([&] {
+      std::vector<localise::KnownMarker> known;
+      for (const map::MarkerNode& node : the_map.Nodes()) {
+        known.push_back({node.key, node.id, node.T_map_marker});
+      }
+      return known;
+    });
+    // Saved before the first photo: a run whose camera never answers still leaves a loadable
+    // (empty) map, as a run killed at any moment does.
+    if (!resumed) map_saver.Save(the_map);
+    if (resumed && the_map.HasOrigin()) {
+      explorer.SetOrigin(the_map.Origin().T_map_marker);
+      if (!the_map.Photos().empty())
+        explorer.SetFirstPhotoNumber(the_map.Photos().back().number + 1);
+    }
+    summary = explorer.Run();
+    backend_name = robot.BackendName();
+    truth = GroundTruthOf(robot);
   }
-  const explore::ExploreSummary summary = explorer.Run();
 
   mission::RunReport report;
   report.scenario = scenario.name;
-  report.backend = robot.BackendName();
+  report.backend = backend_name;
   report.seed = request.seed;
   report.resumed = resumed;
   report.completed = summary.completed;
@@ -281,11 +292,6 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   report.images = photos.empty() ? 0 : photos.back().number;  // numbering spans a resume
   report.markers_mapped = static_cast<int>(the_map.Nodes().size());
   report.robot_seconds = summary.seconds;
-  // The ground truth is copied out and the robot closed before the optimisation and the
-  // pictures: a simulated robot's renderer (framebuffers, textures, lens maps, noise table, tens
-  // of MB) is freed, and what follows reuses that memory instead of touching new pages.
-  const std::optional<GroundTruth> truth = GroundTruthOf(robot);
-  opened->reset();
 
   // Optimisation, after the mission.
   const optimise::OptimisedMap thesis = optimise::OptimiseThesis(the_map, camera);
