@@ -134,22 +134,32 @@ void GlScene::MakeCurrent() {
 
 namespace {
 
-// A framebuffer with a colour and a depth renderbuffer of `samples` samples per pixel. Grey
-// scenes are drawn into one channel: a quarter of the memory, and the read back copies the
-// pixels as they are (a photo's CPU time the same within 2 %, the same pixels).
+// A framebuffer with a colour and a depth buffer of `samples` samples per pixel. Grey scenes are
+// drawn into one channel: a quarter of the memory, and the read back copies the pixels as they
+// are (a photo's CPU time the same within 2 %, the same pixels). At one sample the buffers are
+// textures, which glClearTexSubImage clears by rectangle (see Render); multisampled ones are
+// renderbuffers.
 void MakeFramebuffer(int width, int height, int samples, bool grey, unsigned* framebuffer,
                      unsigned* colour, unsigned* depth) {
   glGenFramebuffers(1, framebuffer);
-  glGenRenderbuffers(1, colour);
-  glGenRenderbuffers(1, depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, *colour);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, grey ? GL_R8 : GL_RGBA8, width,
-                                   height);
-  glBindRenderbuffer(GL_RENDERBUFFER, *depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, *framebuffer);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *colour);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *depth);
+  const GLenum formats[2] = {static_cast<GLenum>(grey ? GL_R8 : GL_RGBA8), GL_DEPTH_COMPONENT24};
+  const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+  unsigned* names[2] = {colour, depth};
+  for (int k = 0; k < 2; ++k) {
+    if (samples > 0) {
+      glGenRenderbuffers(1, names[k]);
+      glBindRenderbuffer(GL_RENDERBUFFER, *names[k]);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, formats[k], width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[k], GL_RENDERBUFFER, *names[k]);
+    } else {
+      glGenTextures(1, names[k]);
+      glBindTexture(GL_TEXTURE_2D, *names[k]);
+      glTexStorage2D(GL_TEXTURE_2D, 1, formats[k], width, height);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, attachments[k], GL_TEXTURE_2D, *names[k], 0);
+    }
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw std::runtime_error("OSMesa: no " + std::to_string(width) + "x" + std::to_string(height) +
                              " framebuffer with " + std::to_string(samples) + " samples per pixel");
@@ -1046,11 +1056,29 @@ const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
   }
   if (filtering == Filtering::kNearestMipmap) glBindSampler(0, nearest_mipmap_sampler_);
   // The scissor keeps llvmpipe from shading (and clearing) anything outside the rectangle.
+  // Clearing the whole view is llvmpipe's cheap clear, done per tile as it draws; a scissored
+  // glClear draws a quad over the rectangle, which cost a fifth as much as drawing the scene
+  // there. A one-sample target's rectangles are cleared by glClearTexSubImage instead (a fill
+  // of the texture's memory), all before the first draw, which would otherwise be flushed by
+  // the next clear.
+  const bool clear_rectangles = regions.empty() ? false : target.msaa_framebuffer == 0;
+  if (regions.empty()) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (clear_rectangles) {
+    const float colour[4] = {static_cast<float>(background), static_cast<float>(background),
+                             static_cast<float>(background), 1.0f};
+    const float far = 1.0f;
+    for (const cv::Rect& r : drawn) {
+      glClearTexSubImage(target.colour, 0, r.x, r.y, 0, r.width, r.height, 1, GL_RGBA, GL_FLOAT,
+                         colour);
+      glClearTexSubImage(target.depth, 0, r.x, r.y, 0, r.width, r.height, 1, GL_DEPTH_COMPONENT,
+                         GL_FLOAT, &far);
+    }
+  }
   glEnable(GL_SCISSOR_TEST);
   for (const cv::Rect& region : drawn) {
     assert((region & whole) == region);
     glScissor(region.x, region.y, region.width, region.height);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!regions.empty() && !clear_rectangles) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);  // see BuildStaticScene
     DrawMarkerMesh(marker_mesh_);
     glCallList(static_list_);
