@@ -8,6 +8,9 @@
 #include <cstring>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace otslam::sim {
 namespace {
@@ -80,6 +83,55 @@ bool ReadsInside(const cv::Mat& map1, int width, int height) {
   return true;
 }
 
+#if defined(__x86_64__)
+// RemapGreyInside's arithmetic on eight pixels at a time, their reads by two AVX2 gathers of 32
+// bits (each read's pixel pair and two bytes after it, unused) instead of sixteen scalar loads:
+// the same bits, BM_DistortionRemap 0.39 instead of 0.47 ms. From pixel `u` of a row of `width`;
+// returns the first pixel it leaves to the 128-bit loop, which takes over where a gather could
+// read beyond the image's `size` bytes (the last row's last pixels).
+__attribute__((target("avx2"))) int RemapRowAvx2(const std::uint8_t* pixels, int step, size_t size,
+                                                 const short* xy, const std::uint16_t* fraction,
+                                                 std::uint8_t* out, int u, int width) {
+  const __m256i to_offset = _mm256_set1_epi32(1 | (step << 16));
+  const __m256i low_bits = _mm256_set1_epi32(cv::INTER_TAB_SIZE - 1);
+  const __m256i whole = _mm256_set1_epi32(cv::INTER_TAB_SIZE);
+  const __m256i half = _mm256_set1_epi32(1 << 9);
+  // Bytes 0 and 1 of each 32-bit lane to its two 16-bit halves.
+  const __m256i pair = _mm256_setr_epi8(0, -1, 1, -1, 4, -1, 5, -1, 8, -1, 9, -1, 12, -1, 13, -1, 0,
+                                        -1, 1, -1, 4, -1, 5, -1, 8, -1, 9, -1, 12, -1, 13, -1);
+  const __m256i last = _mm256_set1_epi32(static_cast<int>(size) - 4 - step);
+  const __m256i down = _mm256_set1_epi32(step);
+  for (; u + 8 <= width; u += 8) {
+    const __m256i at = _mm256_madd_epi16(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(xy + 2 * u)), to_offset);
+    if (!_mm256_testz_si256(_mm256_cmpgt_epi32(at, last), _mm256_cmpgt_epi32(at, last))) break;
+    const int* base = reinterpret_cast<const int*>(pixels);
+    const __m256i top = _mm256_shuffle_epi8(_mm256_i32gather_epi32(base, at, 1), pair);
+    const __m256i bottom =
+        _mm256_shuffle_epi8(_mm256_i32gather_epi32(base, _mm256_add_epi32(at, down), 1), pair);
+    const __m256i f =
+        _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(fraction + u)));
+    const __m256i fx = _mm256_and_si256(f, low_bits), fy = _mm256_srli_epi32(f, cv::INTER_BITS);
+    const __m256i gx = _mm256_sub_epi32(whole, fx), gy = _mm256_sub_epi32(whole, fy);
+    // (gx, fx) times gy and times fy in each lane's 16-bit halves: the four weights as pairs.
+    const __m256i x_weights = _mm256_or_si256(gx, _mm256_slli_epi32(fx, 16));
+    const __m256i top_w =
+        _mm256_mullo_epi16(x_weights, _mm256_or_si256(gy, _mm256_slli_epi32(gy, 16)));
+    const __m256i bottom_w =
+        _mm256_mullo_epi16(x_weights, _mm256_or_si256(fy, _mm256_slli_epi32(fy, 16)));
+    const __m256i sum = _mm256_srli_epi32(
+        _mm256_add_epi32(
+            _mm256_add_epi32(_mm256_madd_epi16(top, top_w), _mm256_madd_epi16(bottom, bottom_w)),
+            half),
+        2 * cv::INTER_BITS);
+    const __m128i words =
+        _mm_packus_epi32(_mm256_castsi256_si128(sum), _mm256_extracti128_si256(sum, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + u), _mm_packus_epi16(words, words));
+  }
+  return u;
+}
+#endif
+
 // cv::remap(INTER_LINEAR) of a grey image whose reads all lie inside it, to the same bits in
 // about half the time (0.33 against 0.72 ms for a 640x480 photo on this machine): remap weighs
 // the four pixels by (32 - fx)(32 - fy), fx (32 - fy), (32 - fx) fy and fx fy for the fraction
@@ -100,11 +152,18 @@ void RemapGreyInside(const cv::Mat& src, const cv::Mat& map1, const cv::Mat& map
     std::memcpy(&two, pixels + offset, 2);
     return two;
   };
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  const size_t size = src.step * (src.rows - 1) + src.cols;
+#endif
   for (int v = 0; v < dst.rows; ++v) {
     const short* xy = map1.ptr<short>(v);
     const std::uint16_t* fraction = map2.ptr<std::uint16_t>(v);
     std::uint8_t* out = dst.ptr<std::uint8_t>(v);
     int u = 0;
+#if defined(__x86_64__)
+    if (avx2) u = RemapRowAvx2(pixels, step, size, xy, fraction, out, u, dst.cols);
+#endif
     for (; u + 8 <= dst.cols; u += 8) {
       alignas(16) std::int32_t at[8];
       cv::v_store(at, cv::v_dotprod(cv::v_load(xy + 2 * u), to_offset));
