@@ -3,6 +3,10 @@
 #include <cairo-svg.h>
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
+
 namespace otslam::io {
 namespace {
 
@@ -26,6 +30,25 @@ TEST(CairoImagePixels, AreBgrOrGreyInOpenCvOrder) {
   ASSERT_EQ(grey.type(), CV_8UC1);
   EXPECT_EQ(grey.at<uchar>(0, 0), 255);
   EXPECT_EQ(grey.at<uchar>(2, 3), 76);  // OpenCV's grey of pure red: 0.299 * 255
+  cairo_surface_destroy(surface);
+}
+
+TEST(CairoImagePng, DecodesToTheSurfacesPixels) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 31, 17);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_rgba(cr, 0.2, 0.4, 0.85, 0.8);  // antialiased, translucent: many colours
+  cairo_arc(cr, 12.3, 8.7, 6.1, 0, 6.3);
+  cairo_fill(cr);
+  cairo_destroy(cr);
+  const std::string png = CairoImagePng(surface);
+  const cv::Mat decoded =
+      cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_UNCHANGED);
+  const cv::Mat bgr = CairoImagePixels(surface, CV_8UC3);
+  ASSERT_EQ(decoded.type(), CV_8UC3);
+  ASSERT_EQ(decoded.size(), bgr.size());
+  EXPECT_EQ(cv::norm(decoded, bgr, cv::NORM_INF), 0.0);
   cairo_surface_destroy(surface);
 }
 

@@ -20,4 +20,9 @@ enum class PngCompression { kFast, kSmall };
 // a 16-bit grey one (CV_16UC1). Precondition: one of those types, not empty.
 std::string EncodePng(const cv::Mat& image, PngCompression compression = PngCompression::kFast);
 
+// The same for CV_8UC4 pixels whose fourth byte is padding, B, G, R, unused in memory (cairo's
+// RGB24 on little-endian machines): an RGB PNG, the padding dropped by libpng row by row instead
+// of in a BGR copy of the whole image. Precondition: CV_8UC4, not empty.
+std::string EncodeBgrxPng(const cv::Mat& bgrx, PngCompression compression);
+
 }  // namespace otslam::io

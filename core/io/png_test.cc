@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
 
@@ -30,6 +31,20 @@ TEST(Png, EveryImageTypeDecodesToTheSamePixelsEitherWay) {
           << "type " << type << (compression == PngCompression::kFast ? " fast" : " small");
     }
   }
+}
+
+TEST(Png, PaddedPixelsAreWrittenAsRgbWithoutTheirPadding) {
+  cv::Mat bgrx(29, 41, CV_8UC4);
+  cv::RNG(3).fill(bgrx, cv::RNG::UNIFORM, 0, 256);  // the padding bytes too: they must not show
+  cv::Mat bgr;
+  cv::cvtColor(bgrx, bgr, cv::COLOR_BGRA2BGR);
+  for (const PngCompression compression : {PngCompression::kFast, PngCompression::kSmall}) {
+    EXPECT_TRUE(SamePixels(Decode(EncodeBgrxPng(bgrx, compression)), bgr))
+        << (compression == PngCompression::kFast ? "fast" : "small");
+  }
+  const cv::Mat roi = bgrx(cv::Rect(3, 4, 17, 9));  // rows with a stride of their own
+  EXPECT_TRUE(
+      SamePixels(Decode(EncodeBgrxPng(roi, PngCompression::kFast)), bgr(cv::Rect(3, 4, 17, 9))));
 }
 
 TEST(Png, ARoiIsEncodedAsItsOwnPixels) {

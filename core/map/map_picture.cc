@@ -13,7 +13,6 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/cairo_image.h"
-#include "core/io/png.h"
 
 namespace otslam::map {
 
@@ -353,9 +352,9 @@ void Render(const Plot& plot, const std::function<void(Painter&)>& draw,
     paint(surface);
     // Encoded fast (cairo's own PNG writer has no choice: a tenth of a simulated run went into
     // compressing pictures).
-    const cv::Mat bgr = io::CairoImagePixels(surface, CV_8UC3);
+    const std::string bytes = io::CairoImagePng(surface);
     cairo_surface_destroy(surface);
-    io::WriteFileAtomically(png, io::EncodePng(bgr, io::PngCompression::kFast));
+    io::WriteFileAtomically(png, bytes);
   }
   if (!svg.empty()) {
     std::string bytes;

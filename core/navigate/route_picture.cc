@@ -7,7 +7,6 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/cairo_image.h"
-#include "core/io/png.h"
 #include "core/map/frames.h"
 
 namespace otslam::navigate {
@@ -134,9 +133,9 @@ void WriteRoutePicture(const OccupancyGrid& grid, const RoutePicture& picture,
   cairo_move_to(cr, 10, top + plot_h + 31);
   cairo_show_text(cr, "orange: stops as estimated | green: true path | red: goal, 10 cm circle");
   cairo_destroy(cr);
-  const cv::Mat bgr = io::CairoImagePixels(surface, CV_8UC3);
+  const std::string bytes = io::CairoImagePng(surface);
   cairo_surface_destroy(surface);
-  io::WriteFileAtomically(png, io::EncodePng(bgr, io::PngCompression::kFast));
+  io::WriteFileAtomically(png, bytes);
 }
 
 }  // namespace otslam::navigate
