@@ -30,6 +30,17 @@ add_executable(otslam
 target_include_directories(otslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(otslam PRIVATE otslam_core otslam_hal CLI11::CLI11)
 otslam_warnings(otslam)
+# The libraries' writable pages made present in one call each before they are relocated
+# (otslam/prefault_audit.cc): a fiftieth of a simulated run's CPU time. Found beside the program
+# as the plugin modules are (bin/../lib/otslam installed, tools/../lib/otslam in a build tree).
+# Not under the sanitizers, whose run-time libraries want to be the first loaded.
+if(NOT OTSLAM_SANITIZE AND NOT OTSLAM_FUZZ)
+  otslam_module(prefault FOR otslam SOURCES otslam/prefault_audit.cc)
+  set_target_properties(otslam_prefault PROPERTIES LINKER_LANGUAGE C)
+  # LINK_FLAGS, single-quoted for the shell: target_link_options mangles the "$" of $ORIGIN.
+  set_property(TARGET otslam APPEND_STRING PROPERTY LINK_FLAGS
+               " '-Wl,--audit=$ORIGIN/../lib/otslam/libotslam_prefault.so'")
+endif()
 # Simulator.
 if(TARGET otslam_sim)
   target_sources(otslam PRIVATE otslam/cmd_fit_motion.cc)
