@@ -19,6 +19,7 @@ option(OTSLAM_BUILD_SIM "Build the simulator backend (Box2D, OSMesa)" ON)
 option(OTSLAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OTSLAM_BUILD_BENCH "Build the benchmark programs (never run by ctest)" ON)
 option(OTSLAM_FUZZ "Build the libFuzzer targets (clang; the fuzz preset, tools/fuzz.sh)" OFF)
+option(OTSLAM_PREFAULT "Link the otslam program with its page-prefaulting audit module (tools/otslam/prefault_audit.cc); OFF for heaptrack, whose preload crashes beside any audit module" ON)
 
 include(cmake/otslam.cmake)
 

@@ -33,8 +33,9 @@ otslam_warnings(otslam)
 # The libraries' writable pages made present in one call each before they are relocated
 # (otslam/prefault_audit.cc): a fiftieth of a simulated run's CPU time. Found beside the program
 # as the plugin modules are (bin/../lib/otslam installed, tools/../lib/otslam in a build tree).
-# Not under the sanitizers, whose run-time libraries want to be the first loaded.
-if(NOT OTSLAM_SANITIZE AND NOT OTSLAM_FUZZ)
+# Not under the sanitizers, whose run-time libraries want to be the first loaded, nor with
+# OTSLAM_PREFAULT off (heaptrack's preload crashes beside any audit module, glibc 2.36).
+if(OTSLAM_PREFAULT AND NOT OTSLAM_SANITIZE AND NOT OTSLAM_FUZZ)
   otslam_module(prefault FOR otslam SOURCES otslam/prefault_audit.cc)
   set_target_properties(otslam_prefault PROPERTIES LINKER_LANGUAGE C)
   # LINK_FLAGS, single-quoted for the shell: target_link_options mangles the "$" of $ORIGIN.

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
@@ -21,7 +22,7 @@ json PoseToJson(const Eigen::Isometry3d& pose) {
     for (int j = 0; j < 3; ++j) r.push_back(pose.linear()(i, j));
   }
   const Eigen::Vector3d& t = pose.translation();
-  return {{"R", r}, {"t", {t.x(), t.y(), t.z()}}};
+  return {{"R", std::move(r)}, {"t", {t.x(), t.y(), t.z()}}};
 }
 
 json Pose2ToJson(const geometry::Pose2& p) { return {p.x, p.y, p.yaw}; }
@@ -31,9 +32,12 @@ namespace {
 json DetectionToJson(const markers::MarkerDetection& d) {
   json points = json::array();
   for (const Eigen::Vector2d& p : d.points) points.push_back({p.x(), p.y()});
-  json out = {{"id", d.id},         {"index_in_photo", d.index_in_photo},
-              {"points", points},   {"T_camera_marker", PoseToJson(d.T_camera_marker)},
-              {"rms_px", d.rms_px}, {"ambiguity", d.ambiguity}};
+  json out = {{"id", d.id},
+              {"index_in_photo", d.index_in_photo},
+              {"points", std::move(points)},
+              {"T_camera_marker", PoseToJson(d.T_camera_marker)},
+              {"rms_px", d.rms_px},
+              {"ambiguity", d.ambiguity}};
   if (d.alternative) out["alternative"] = PoseToJson(*d.alternative);
   return out;
 }
@@ -50,7 +54,7 @@ json NodeToJson(const MarkerNode& node) {
           {"T_map_marker", PoseToJson(node.T_map_marker)},
           {"sum_xy", {node.sum_xy.x(), node.sum_xy.y()}},
           {"turns", node.turns},
-          {"observations", observations}};
+          {"observations", std::move(observations)}};
 }
 
 // A JSON value that knows its path ("photos[3].robot") so every rejection names the field.
@@ -267,7 +271,7 @@ std::string PhotoText(const PhotoRecord& p) {
   for (const auto& d : p.detections) detections.push_back(DetectionToJson(d));
   const json photo = {{"number", p.number},   {"robot", Pose2ToJson(p.robot)},
                       {"pan_rad", p.pan_rad}, {"turns", p.turns},
-                      {"stop", p.stop},       {"detections", detections}};
+                      {"stop", p.stop},       {"detections", std::move(detections)}};
   std::string text = "  ";
   for (const char c : photo.dump(1)) {
     text += c;
@@ -308,8 +312,8 @@ void MapText(const MarkerMap& map, const std::vector<std::string>& photo_texts, 
                          {"origin_height_m", map.origin_height_m()},
                          {"next_key", next_key},
                          {"photos", json::array()},
-                         {"nodes", nodes},
-                         {"candidates", candidates},
+                         {"nodes", std::move(nodes)},
+                         {"candidates", std::move(candidates)},
                          {"client_state", map.client_state()}};
   const std::string head = document.dump(1);
   constexpr std::string_view kEmptyPhotos = "\n \"photos\": []\n}";
