@@ -15,7 +15,8 @@ namespace {
 
 }  // namespace
 
-void WriteFileAtomically(const std::filesystem::path& file, std::string_view contents) {
+void WriteFileAtomically(const std::filesystem::path& file, std::string_view contents,
+                         Durability durability) {
   const std::filesystem::path temp = file.string() + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) Throw("cannot create", temp);
@@ -30,7 +31,7 @@ void WriteFileAtomically(const std::filesystem::path& file, std::string_view con
     }
     written += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((durability == Durability::kPowerCut && ::fsync(fd) != 0) || ::close(fd) != 0) {
     ::unlink(temp.c_str());
     Throw("cannot flush", temp);
   }

@@ -27,6 +27,10 @@ TEST(WriteFileAtomically, ReplacesContentsAndLeavesNoTemporary) {
   WriteFileAtomically(dir / "map.json", "second");
   EXPECT_EQ(Read(dir / "map.json"), "second");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  // Without the fsync (a simulated run's saves) the file is replaced just the same.
+  WriteFileAtomically(dir / "map.json", "third", Durability::kProcessCrash);
+  EXPECT_EQ(Read(dir / "map.json"), "third");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
   std::filesystem::remove_all(dir);
 }
 

@@ -379,7 +379,7 @@ void MapSaver::Save(const MarkerMap& map) {
   }
   if (!photos.empty()) last_number_ = photos.back().number;
   MapText(map, photo_texts_, text_);
-  io::WriteFileAtomically(file_, text_);
+  io::WriteFileAtomically(file_, text_, durability_);
 }
 
 MarkerMap LoadMap(const std::filesystem::path& file) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/atomic_file.h"
 #include "core/map/map.h"
 
 namespace otslam::map {
@@ -33,11 +34,14 @@ void SaveMap(const std::filesystem::path& file, const MarkerMap& map);
 // (encoding the whole photo log at every save made a run's saving quadratic in its photos).
 class MapSaver {
  public:
-  explicit MapSaver(std::filesystem::path file) : file_(std::move(file)) {}
+  explicit MapSaver(std::filesystem::path file,
+                    io::Durability durability = io::Durability::kPowerCut)
+      : file_(std::move(file)), durability_(durability) {}
   void Save(const MarkerMap& map);
 
  private:
   std::filesystem::path file_;
+  io::Durability durability_;
   std::vector<std::string> photo_texts_;  // of the map's first photos, as they stand in the file
   int last_number_ = 0;                   // the number of the last of those photos
   std::string text_;                      // the file's text, its buffer kept for the next save

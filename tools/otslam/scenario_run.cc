@@ -199,7 +199,9 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   const bool resumed = request.resume && fs::exists(map_file);
   map::MarkerMap the_map =
       resumed ? map::LoadMap(map_file) : map::MarkerMap(MapOptionsFor(scenario));
-  map::MapSaver map_saver(map_file);
+  // A simulated run is made again from its seed: its saves need survive only a crash or kill.
+  map::MapSaver map_saver(map_file, request.backend == "sim" ? io::Durability::kProcessCrash
+                                                             : io::Durability::kPowerCut);
   std::vector<explore::PhotoRecord> photos;
   // A resumed explorer counts its motions from zero again: its stops follow the map's.
   const int stop_offset =
