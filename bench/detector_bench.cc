@@ -12,7 +12,8 @@
 // benchmark's frames (drawn with each detector's bitmaps: the peers' frames exercise the reject
 // paths) and on any PNG photos named after the options, so that a speed-up of the detector can
 // be checked to change no output bit (diff the files written before and after it).
-// --ours-only leaves the peers out (for profiling ours; the README's figures are of a full run).
+// --ours-only leaves the peers out (for profiling ours; the README's figures are of a full run);
+// --pixel-sums times and scores ours with the edges by pixel sums (docs/detector.md).
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
@@ -208,6 +209,7 @@ int main(int argc, char** argv) {
   int repeat = 3;
   uint32_t seed = 1;
   bool quality = false, ours_only = false;
+  markers::DetectorOptions ours_options = markers::DefaultDetectorOptions();
   std::string dump, detections_file;
   std::vector<std::string> photos;
   for (int i = 1; i < argc; ++i) {
@@ -224,15 +226,18 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (has_value && !std::strcmp(argv[i], "--seed")) {
       seed = static_cast<uint32_t>(std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--pixel-sums")) {
+      ours_options.edge_pixel_sums = true;
     } else if (!std::strcmp(argv[i], "--ours-only")) {
       ours_only = true;
     } else if (argv[i][0] != '-') {
       photos.push_back(argv[i]);
     } else {
-      std::fprintf(stderr,
-                   "detector_bench: unknown option %s (expected --quality, --frames N, --dump DIR, "
-                   "--detections FILE, --repeat N, --seed N, --ours-only or PNG photos)\n",
-                   argv[i]);
+      std::fprintf(
+          stderr,
+          "detector_bench: unknown option %s (expected --quality, --frames N, --dump DIR, "
+          "--detections FILE, --repeat N, --seed N, --pixel-sums, --ours-only or PNG photos)\n",
+          argv[i]);
       return 2;
     }
   }
@@ -252,8 +257,7 @@ int main(int argc, char** argv) {
   }
   ours.detect = [&](const cv::Mat& image) {
     markers::DetectorStageTimes times;
-    const auto found =
-        markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions(), &times);
+    const auto found = markers::DetectMarkers(image, camera, ours_options, &times);
     const auto stages = times.Stages();
     for (size_t s = 0; s < stages.size(); ++s) stage_ms[s].push_back(stages[s].second);
     candidates.push_back(times.candidates);

@@ -7,8 +7,8 @@
 //     taskset -c 0 build/release/bench/render_bench
 // With --accuracy instead: how well the detector reads the markers of the photos (ID, points and
 // facing against the truth), so that a cheaper photo can be shown to read as well; at the
-// default supersampling or the one given:
-//     build/release/bench/render_bench --accuracy [supersampling]
+// default supersampling or the one given, with the edges by pixel sums if asked:
+//     build/release/bench/render_bench --accuracy [supersampling] [--pixel-sums]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -171,8 +171,10 @@ double Quantile(std::vector<double> values, double q) {
 // the photo, faces the camera within 70 degrees and spans at least 20 px is expected. Prints the
 // detection count, wrong IDs, detections of no marker, the six points' error against their true
 // projections and the error of the marker's facing (the angle between the detected and the true
-// normals).
-int Accuracy(int supersampling) {
+// normals): over all, RMS for the near-frontal distant views (within 10 degrees of frontal,
+// beyond 1.4 m, where a degree of facing is three hundredths of a pixel of side length and the
+// noise sets the tail) and the rest, and the worst five views.
+int Accuracy(int supersampling, bool pixel_sums) {
   const World& world = Arena();
   RendererOptions options = DefaultRendererOptions();
   options.supersampling = supersampling;
@@ -184,6 +186,13 @@ int Accuracy(int supersampling) {
   std::mt19937_64 rng(1);
   int photos = 0, expected = 0, found = 0, wrong_id = 0, strays = 0;
   std::vector<double> point_px, facing_deg;
+  struct View {
+    double facing_deg, range_m, off_frontal_deg, side_px, ambiguity;
+    int photo, id;
+  };
+  std::vector<View> views;
+  markers::DetectorOptions detector = markers::DefaultDetectorOptions();
+  detector.edge_pixel_sums = pixel_sums;
   for (double x = 0.2; x < 2.0; x += 0.2) {
     for (double y = 0.2; y < 1.2; y += 0.2) {
       for (int heading = 0; heading < 8; ++heading) {
@@ -198,7 +207,7 @@ int Accuracy(int supersampling) {
             CameraPoseInWorld({x, y, heading * std::numbers::pi / 4}, 0.0, mount);
         const cv::Mat image = renderer.RenderCamera(T_world_camera, camera, rng);
         ++photos;
-        auto detections = markers::DetectMarkers(image, camera, markers::DefaultDetectorOptions());
+        auto detections = markers::DetectMarkers(image, camera, detector);
         for (const PlacedMarker& marker : world.markers) {
           const Eigen::Isometry3d truth = T_world_camera.inverse() * marker.T_world_marker;
           const Eigen::Vector3d normal = -truth.linear().col(2);  // out of the surface
@@ -237,6 +246,10 @@ int Accuracy(int supersampling) {
             const Eigen::Vector3d n = seen->T_camera_marker.linear().col(2);
             facing_deg.push_back(std::acos(std::clamp(n.dot(truth.linear().col(2)), -1.0, 1.0)) *
                                  180 / std::numbers::pi);
+            views.push_back(
+                {facing_deg.back(), truth.translation().norm(),
+                 std::acos(normal.dot(-truth.translation().normalized())) * 180 / std::numbers::pi,
+                 side_px, seen->ambiguity, photos - 1, marker.id});
           }
           detections.erase(seen);
         }
@@ -259,6 +272,25 @@ int Accuracy(int supersampling) {
               point_px.size());
   std::printf("facing error deg: median %.3f, p95 %.3f, max %.3f\n", Quantile(facing_deg, 0.5),
               Quantile(facing_deg, 0.95), Quantile(facing_deg, 1.0));
+  double sq[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (const View& v : views) {
+    const int far_frontal = v.off_frontal_deg < 10 && v.range_m > 1.4;
+    sq[far_frontal] += v.facing_deg * v.facing_deg;
+    ++n[far_frontal];
+  }
+  std::printf("facing RMS deg: %.3f near-frontal beyond 1.4 m (%d), %.3f the rest (%d)\n",
+              std::sqrt(sq[1] / std::max(1, n[1])), n[1], std::sqrt(sq[0] / std::max(1, n[0])),
+              n[0]);
+  std::sort(views.begin(), views.end(),
+            [](const View& a, const View& b) { return a.facing_deg > b.facing_deg; });
+  for (size_t i = 0; i < views.size() && i < 5; ++i) {
+    const View& v = views[i];
+    std::printf(
+        "  photo %d, marker %d: facing %.2f deg at %.2f m, %.1f deg off frontal, side %.1f px,"
+        " ambiguity %.2f\n",
+        v.photo, v.id, v.facing_deg, v.range_m, v.off_frontal_deg, v.side_px, v.ambiguity);
+  }
   return 0;
 }
 
@@ -267,13 +299,15 @@ int Accuracy(int supersampling) {
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::string_view(argv[1]) == "--accuracy") {
+    const bool pixel_sums = std::string_view(argv[argc - 1]) == "--pixel-sums";
+    const int rest = argc - 2 - pixel_sums;
     const int supersampling =
-        argc == 3 ? std::atoi(argv[2]) : otslam::sim::RendererOptions{}.supersampling;
-    if (argc > 3 || supersampling < 1 || supersampling > 4) {
-      std::fprintf(stderr, "usage: render_bench --accuracy [supersampling 1..4]\n");
+        rest == 1 ? std::atoi(argv[2]) : otslam::sim::RendererOptions{}.supersampling;
+    if (rest > 1 || supersampling < 1 || supersampling > 4) {
+      std::fprintf(stderr, "usage: render_bench --accuracy [supersampling 1..4] [--pixel-sums]\n");
       return 1;
     }
-    return otslam::sim::Accuracy(supersampling);
+    return otslam::sim::Accuracy(supersampling, pixel_sums);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -133,12 +133,17 @@ std::optional<std::array<Eigen::Vector2d, N>> FitPolygon(const cv::Mat& grey,
 
 const Eigen::Vector2d kModelCentre(kModelSide / 2, kModelSide / 2);
 
-std::optional<RefinedMarker> Refine(const cv::Mat& grey, const UndistortionGrid& grid,
-                                    const Candidate& c, const DetectorOptions& options) {
+EdgeFitOptions EdgeOptions(const DetectorOptions& options) {
   EdgeFitOptions edge;
   edge.search_px = options.edge_search_px;
-  const auto corners =
-      FitPolygon(grey, grid, c.corners, c.dark_on_left, 0.5 * options.decimate, edge);
+  edge.pixel_sums = options.edge_pixel_sums;
+  return edge;
+}
+
+std::optional<RefinedMarker> Refine(const cv::Mat& grey, const UndistortionGrid& grid,
+                                    const Candidate& c, const DetectorOptions& options) {
+  const auto corners = FitPolygon(grey, grid, c.corners, c.dark_on_left, 0.5 * options.decimate,
+                                  EdgeOptions(options));
   if (!corners) return std::nullopt;
   RefinedMarker out;
   out.corners = *corners;
@@ -223,9 +228,7 @@ std::optional<PointSet> UnknownMarkerPoints(const cv::Mat& grey, const Undistort
   }
   // The triangle is light inside: its outside (dark) is on the left when its interior is not.
   const bool interior_left = LeftOf(pixels[0], pixels[1], pixels[2]);
-  EdgeFitOptions edge;
-  edge.search_px = options.edge_search_px;
-  const auto triangle = FitPolygon(grey, grid, pixels, !interior_left, 0.5, edge);
+  const auto triangle = FitPolygon(grey, grid, pixels, !interior_left, 0.5, EdgeOptions(options));
   if (!triangle) return std::nullopt;
   // Its fitted vertices must agree with the outline's, the third on the square's centre.
   const Eigen::Matrix3d xy_to_model = r.model_to_xy.inverse();

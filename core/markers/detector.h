@@ -53,6 +53,9 @@ struct DetectorOptions {
   // Half-length of the grey-level profiles across an edge, full-resolution pixels; also bounds
   // how far the coarse outline may sit from the true edge.
   double edge_search_px = 2.5;
+  // The edges' second pass by pixel sums (EdgeFitOptions::pixel_sums; docs/detector.md, "Edges
+  // by pixel sums"): off, as it reads near-frontal distant markers' facing noisier.
+  bool edge_pixel_sums = false;
 
   // Black square side in metres for the pose, per ID where given, else marker_side_m.
   double marker_side_m = 0.10;
