@@ -7,8 +7,9 @@
 //     taskset -c 0 build/release/bench/render_bench
 // With --accuracy instead: how well the detector reads the markers of the photos (ID, points and
 // facing against the truth), so that a cheaper photo can be shown to read as well; at the
-// default supersampling or the one given, with the edges by pixel sums if asked:
-//     build/release/bench/render_bench --accuracy [supersampling] [--pixel-sums]
+// default supersampling or the one given, with the edges by pixel sums if asked, the sensor noise
+// drawn from seed 1 or the one given:
+//     build/release/bench/render_bench --accuracy [supersampling] [--pixel-sums] [--seed N]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -173,8 +174,8 @@ double Quantile(std::vector<double> values, double q) {
 // projections and the error of the marker's facing (the angle between the detected and the true
 // normals): over all, RMS for the near-frontal distant views (within 10 degrees of frontal,
 // beyond 1.4 m, where a degree of facing is three hundredths of a pixel of side length and the
-// noise sets the tail) and the rest, and the worst five views.
-int Accuracy(int supersampling, bool pixel_sums) {
+// noise sets the tail) and the rest, and the worst five views. `seed` draws the sensor noise.
+int Accuracy(int supersampling, bool pixel_sums, unsigned seed) {
   const World& world = Arena();
   RendererOptions options = DefaultRendererOptions();
   options.supersampling = supersampling;
@@ -183,7 +184,7 @@ int Accuracy(int supersampling, bool pixel_sums) {
   CameraMountModel mount;
   mount.height_m = 0.13;
   mount.forward_m = 0.06;
-  std::mt19937_64 rng(1);
+  std::mt19937_64 rng(seed);
   int photos = 0, expected = 0, found = 0, wrong_id = 0, strays = 0;
   std::vector<double> point_px, facing_deg;
   struct View {
@@ -299,15 +300,28 @@ int Accuracy(int supersampling, bool pixel_sums) {
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::string_view(argv[1]) == "--accuracy") {
-    const bool pixel_sums = std::string_view(argv[argc - 1]) == "--pixel-sums";
-    const int rest = argc - 2 - pixel_sums;
-    const int supersampling =
-        rest == 1 ? std::atoi(argv[2]) : otslam::sim::RendererOptions{}.supersampling;
-    if (rest > 1 || supersampling < 1 || supersampling > 4) {
-      std::fprintf(stderr, "usage: render_bench --accuracy [supersampling 1..4] [--pixel-sums]\n");
+    int supersampling = otslam::sim::RendererOptions{}.supersampling;
+    bool pixel_sums = false, bad = false;
+    unsigned seed = 1;
+    for (int i = 2; i < argc; ++i) {
+      const std::string_view arg = argv[i];
+      if (arg == "--pixel-sums") {
+        pixel_sums = true;
+      } else if (arg == "--seed" && i + 1 < argc) {
+        seed = static_cast<unsigned>(std::atoi(argv[++i]));
+      } else if (i == 2 && arg.size() == 1 && arg[0] >= '1' && arg[0] <= '4') {
+        supersampling = arg[0] - '0';
+      } else {
+        bad = true;
+      }
+    }
+    if (bad) {
+      std::fprintf(
+          stderr,
+          "usage: render_bench --accuracy [supersampling 1..4] [--pixel-sums] [--seed N]\n");
       return 1;
     }
-    return otslam::sim::Accuracy(supersampling, pixel_sums);
+    return otslam::sim::Accuracy(supersampling, pixel_sums, seed);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
