@@ -206,11 +206,13 @@ void SampleEdge(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::
 // the grid by a few hundredths of a pixel; along a short side the phase changes by less than a
 // pixel, so the lean turned the line (session 14). Each strip starts at its steepest rise within
 // `search_px` of the segment and sums over +-`half_px`, plus half the edge's slant across the
-// strip, about it and then about that first estimate; the levels are the cells at the ends.
+// strip, about it and then about that first estimate, so that the window is centred on the edge
+// (then the blur's tails outside it cancel); the levels are the cells `level_gap` beyond the
+// window's ends.
 void SampleEdgeByStrips(const cv::Mat& grey, const UndistortionGrid& grid, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b, const Eigen::Vector2d& to_light,
                         double margin_a_px, double margin_b_px, double search_px, double half_px,
-                        double min_step, std::vector<EdgePoint>* points_out) {
+                        int level_gap, double min_step, std::vector<EdgePoint>* points_out) {
   std::vector<EdgePoint>& points = *points_out;
   points.clear();
   const double length = (b - a).norm();
@@ -228,13 +230,17 @@ void SampleEdgeByStrips(const cv::Mat& grey, const UndistortionGrid& grid, const
     return kGreyLevels.value[rows ? grey.at<uint8_t>(v, u) : grey.at<uint8_t>(u, v)];
   };
   // Where the edge crosses strip v from the sum over [c - h, c + h], each cell constant over
-  // [i - 0.5, i + 0.5]; nullopt when the window leaves the image or the step is too small.
+  // [i - 0.5, i + 0.5], the levels `level_gap` cells beyond the window's ends; nullopt when they
+  // leave the image or the step is too small.
   auto crossing = [&](int v, double c, double* step) -> std::optional<double> {
     const double lo = c - h, hi = c + h;
     const int i_lo = static_cast<int>(std::floor(lo + 0.5));
     const int i_hi = static_cast<int>(std::floor(hi + 0.5));
-    if (i_lo < 0 || i_hi >= u_limit || i_hi - i_lo < 2) return std::nullopt;
-    const int i_dark = sign > 0.0 ? i_lo : i_hi, i_light = sign > 0.0 ? i_hi : i_lo;
+    if (i_lo - level_gap < 0 || i_hi + level_gap >= u_limit || i_hi - i_lo < 2) {
+      return std::nullopt;
+    }
+    const int i_dark = sign > 0.0 ? i_lo - level_gap : i_hi + level_gap;
+    const int i_light = sign > 0.0 ? i_hi + level_gap : i_lo - level_gap;
     const double dark = level(i_dark, v), light = level(i_light, v);
     if (!(light - dark >= min_step)) return std::nullopt;
     double dark_width = 0.0;
@@ -368,7 +374,8 @@ std::optional<EdgeLine> FitEdgeLine(const cv::Mat& grey, const UndistortionGrid&
   const Eigen::Vector2d to_light2 = left2.dot(to_light) > 0.0 ? left2 : Eigen::Vector2d(-left2);
   if (options.pixel_sums) {
     SampleEdgeByStrips(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px, options.search_px,
-                       options.strip_half_px, options.min_gradient, &points);
+                       options.strip_half_px, options.strip_level_gap, options.min_gradient,
+                       &points);
   } else {
     SampleEdge(grey, grid, a2, b2, to_light2, margin_a_px, margin_b_px,
                std::min(options.search_px, options.refine_search_px), 1.0, options.min_gradient,

@@ -53,12 +53,19 @@ struct EdgeFitOptions {
   double area_half_px = 1.5;
   // The second pass by sums of pixel rows (or columns) across the edge instead of area profiles
   // of interpolated samples: exact for box-filtered pixels at any phase, so a short side does not
-  // lean (docs/detector.md, "Edges by pixel sums"). Off until the seeded scenario tests it moves
-  // (servo jitter's seed 1, the L-room's seed 13) are settled.
+  // lean (docs/detector.md, "Edges by pixel sums"). Off: the simulator's 2x2 photos are not box
+  // filtered, and on them it reads near-frontal distant markers' facing worse than the area
+  // profiles do.
   bool pixel_sums = false;
-  // Half-width (pixels, plus half the edge's slant across a pixel) of those sums. It must hold
-  // the blurred step and nothing else.
-  double strip_half_px = 2.0;
+  // Half-width (pixels, plus half the edge's slant across a pixel) of those sums, and the cells
+  // between the window and the two whose grey levels are the step's dark and light. The window
+  // need not hold the whole blurred step: centred on the edge, a blur symmetric about it leaves
+  // as much outside on either side, and the sum still reads the edge. Narrow, it sums less
+  // noise; the levels, 3-3.5 px from the edge, lie on the step's plateaus (a window of +-2 px
+  // with levels at its ends read the facing of near-frontal markers at 2 m with a third more
+  // noise than the area profiles: docs/detector.md).
+  double strip_half_px = 1.0;
+  int strip_level_gap = 2;
 };
 
 // Fits the edge that runs near the segment from `a` to `b` (full-resolution pixels), with the

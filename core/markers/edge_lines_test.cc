@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace otslam::markers {
 namespace {
@@ -112,6 +113,58 @@ TEST(EdgeLines, DefaultFitOfAShortBoxFilteredSideLeansWithPhase) {
     worst = std::max(worst, lean.worst_end_px);
   }
   EXPECT_GT(worst, 0.015);
+}
+
+// A side of 31 px (22 between its margins), blurred as the simulator's optics blur it (0.5 px)
+// and read through noise of sigma 2 grey levels in 200 draws: the RMS distance of its true ends
+// from the fitted line. The facing of a near-frontal marker at 2 m moves by a degree for three
+// hundredths of a pixel of side length, so this noise, on its nearly axis-aligned sides, is its
+// facing's noise.
+double NoisyEndRms(double angle_deg, const EdgeFitOptions& options) {
+  constexpr int kWidth = 80, kHeight = 48;
+  const double slope = std::tan(angle_deg * M_PI / 180.0);
+  const double x0 = 28.3, y0 = 24.2, length = 31.0;
+  cv::Mat blurred;
+  BoxFilteredHalfPlane(kWidth, kHeight, x0, y0, slope).convertTo(blurred, CV_64F);
+  cv::GaussianBlur(blurred, blurred, cv::Size(0, 0), 0.5);
+  const Eigen::Vector2d a(x0, y0),
+      b(x0 + length / std::hypot(1.0, slope), y0 + slope * length / std::hypot(1.0, slope));
+  const camera::CameraModel camera = Pinhole(kWidth, kHeight);
+  const UndistortionGrid grid(camera, 8);
+  cv::RNG rng(7);
+  double sum_sq = 0.0;
+  int ends = 0;
+  for (int draw = 0; draw < 200; ++draw) {
+    cv::Mat noise(blurred.size(), CV_64F), grey;
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 2.0);
+    cv::Mat(blurred + noise).convertTo(grey, CV_8U);
+    const std::optional<EdgeLine> line = FitEdgeLine(grey, grid, a, b, false, 4.5, 4.5, options);
+    if (!line) continue;
+    for (const Eigen::Vector2d& end : {a, b}) {
+      const Eigen::Vector2d xy((end.x() - camera.cx) / camera.fx,
+                               (end.y() - camera.cy) / camera.fy);
+      const double e = (line->normal.dot(xy) - line->offset) * camera.fx;
+      sum_sq += e * e;
+      ++ends;
+    }
+  }
+  EXPECT_EQ(ends, 400) << angle_deg << " degrees";
+  return std::sqrt(sum_sq / std::max(ends, 1));
+}
+
+// Within a few degrees of the pixel grid (a frontal marker's sides) the pixel sums must read the
+// side no noisier than the area profiles. Session 15: 0.014 / 0.013 px against 0.026 (its lean
+// included) / 0.014 at 0.3 and 2 degrees; a window of +-2 px with the levels at its end cells, as
+// session 14 had it, read 0.018 / 0.017, which made the facing of near-frontal markers at 2 m a
+// third noisier than the area profiles' (docs/detector.md). Steeper the sums' window widens with
+// the slant: at 10 and 30 degrees 0.013 / 0.016 px against 0.013 / 0.012.
+TEST(EdgeLines, PixelSumsReadANoisySideNearTheGridNoNoisierThanTheAreaProfiles) {
+  EdgeFitOptions sums;
+  sums.pixel_sums = true;
+  for (const double angle_deg : {0.3, 2.0}) {
+    EXPECT_LE(NoisyEndRms(angle_deg, sums), NoisyEndRms(angle_deg, EdgeFitOptions{}))
+        << angle_deg << " degrees";
+  }
 }
 
 }  // namespace
