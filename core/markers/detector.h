@@ -54,7 +54,8 @@ struct DetectorOptions {
   // how far the coarse outline may sit from the true edge.
   double edge_search_px = 2.5;
   // The edges' second pass by pixel sums (EdgeFitOptions::pixel_sums; docs/detector.md, "Edges
-  // by pixel sums"): off, as it reads near-frontal distant markers' facing noisier.
+  // by pixel sums"): off, as on the simulator's 2x2 photos it reads near-frontal distant markers'
+  // facing worse than the area profiles.
   bool edge_pixel_sums = false;
 
   // Black square side in metres for the pose, per ID where given, else marker_side_m.
