@@ -1061,9 +1061,10 @@ const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
   // there. A one-sample target's rectangles are cleared by glClearTexSubImage instead (a fill
   // of the texture's memory), all before the first draw, which would otherwise be flushed by
   // the next clear.
-  const bool clear_rectangles = regions.empty() ? false : target.msaa_framebuffer == 0;
-  if (regions.empty()) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (clear_rectangles) {
+  const bool clear_by_scissor = !regions.empty() && target.msaa_framebuffer != 0;
+  if (regions.empty()) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  } else if (!clear_by_scissor) {
     const float colour[4] = {static_cast<float>(background), static_cast<float>(background),
                              static_cast<float>(background), 1.0f};
     const float far = 1.0f;
@@ -1078,7 +1079,7 @@ const cv::Mat& GlScene::Render(const Eigen::Isometry3d& T_world_camera,
   for (const cv::Rect& region : drawn) {
     assert((region & whole) == region);
     glScissor(region.x, region.y, region.width, region.height);
-    if (!regions.empty() && !clear_rectangles) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (clear_by_scissor) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);  // see BuildStaticScene
     DrawMarkerMesh(marker_mesh_);
     glCallList(static_list_);
