@@ -212,8 +212,8 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
   // before the optimisation and the pictures, so that a simulated robot's renderer
   // (framebuffers, textures, lens maps, noise table, tens of MB) is freed and what follows
   // reuses that memory instead of touching new pages.
+  mission::RunReport report;
   explore::ExploreSummary summary;
-  std::string backend_name;
   std::optional<GroundTruth> truth;
   {
     hal::Result<std::unique_ptr<hal::Robot>> opened =
@@ -280,13 +280,11 @@ int RunScenario(const RunRequest& request, const hal::BackendRegistry& backends)
         explorer.SetFirstPhotoNumber(the_map.Photos().back().number + 1);
     }
     summary = explorer.Run();
-    backend_name = robot.BackendName();
+    report.backend = robot.BackendName();
     truth = GroundTruthOf(robot);
   }
 
-  mission::RunReport report;
   report.scenario = scenario.name;
-  report.backend = backend_name;
   report.seed = request.seed;
   report.resumed = resumed;
   report.completed = summary.completed;
