@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstring>
 
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23  // Linux 5.14; older C libraries' headers lack it
@@ -35,6 +36,8 @@ __attribute__((visibility("default"))) unsigned int la_objopen(struct link_map* 
                                                                uintptr_t*) {
   if (map->l_addr == 0) return 0;
   const auto* header = reinterpret_cast<const ElfW(Ehdr)*>(map->l_addr);
+  // A library whose first segment does not begin with its ELF header is left to fault as before.
+  if (std::memcmp(header->e_ident, ELFMAG, SELFMAG) != 0) return 0;
   const auto* segments = reinterpret_cast<const ElfW(Phdr)*>(map->l_addr + header->e_phoff);
   const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
   for (int i = 0; i < header->e_phnum; ++i) {
