@@ -29,7 +29,8 @@ target_sources(otslam_sim PRIVATE robot_model.cc battery.cc skid_steer.cc sim_ro
                square_room.cc motion_experiment.cc sim_config.cc
                nelder_mead.cc motion_fit.cc fixed_camera.cc overhead_rig.cc random_streams.cc)
 otslam_test(sim_robot_test SOURCES robot_model_test.cc skid_steer_test.cc sim_robot_test.cc
-            sim_config_test.cc motion_experiment_test.cc sim_camera_test.cc LINK otslam_sim)
+            sim_config_test.cc motion_experiment_test.cc motion_fit_test.cc sim_camera_test.cc
+            LINK otslam_sim)
 # The overhead camera's tables against the true poses of the same runs: the rig of
 # core/motion/overhead_rig.h on the simulator, its FixedCamera, the renderer and the detector.
 otslam_test(sim_characterization_test SOURCES overhead_rig_test.cc LINK otslam_sim

@@ -45,15 +45,15 @@ motion::MotionMeasure SimulateRun(const RobotModel& model, motion::MotionKind ki
                                   model.back_marker.position_m);
 }
 
-std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model, motion::MotionKind kind,
+std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model,
+                                                   const motion::MotionTable& measured,
                                                    const MotionExperimentOptions& options) {
   std::vector<motion::MotionRow> rows;
-  const motion::MotionTable& measured = motion::ThesisMotionTables()[static_cast<int>(kind)];
   for (size_t i = 0; i < measured.rows.size(); ++i) {
     MotionExperimentOptions row_options = options;
     row_options.seed = options.seed + i;
     const double t = measured.rows[i].t_s;
-    rows.push_back(motion::Summarize(t, SimulateMotionRuns(model, kind, t, row_options)));
+    rows.push_back(motion::Summarize(t, SimulateMotionRuns(model, measured.kind, t, row_options)));
   }
   return rows;
 }

@@ -36,8 +36,9 @@ struct RunDeviation {
 motion::MotionMeasure SimulateRun(const RobotModel& model, motion::MotionKind kind, double t_s,
                                   const RunDeviation& deviation, double settle_s = 0.5);
 
-// The whole table at the thesis's durations.
-std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model, motion::MotionKind kind,
+// The whole table of `measured`'s kind at its durations.
+std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model,
+                                                   const motion::MotionTable& measured,
                                                    const MotionExperimentOptions& options);
 
 }  // namespace otslam::sim

@@ -30,8 +30,9 @@ TEST(MotionTables, DefaultModelAgainstTheBar) {
   options.seed = 1000;
   int met = 0;
   for (motion::MotionKind kind : motion::kMotionKinds) {
-    const auto simulated = SimulateMotionTable(model, kind, options);
-    const auto& measured = motion::ThesisMotionTables()[static_cast<int>(kind)].rows;
+    const auto& table = motion::ThesisMotionTables()[static_cast<int>(kind)];
+    const auto simulated = SimulateMotionTable(model, table, options);
+    const auto& measured = table.rows;
     ASSERT_EQ(simulated.size(), measured.size());
     for (size_t i = 0; i < measured.size(); ++i) {
       const motion::BarVerdict v = motion::CheckBar(kind, measured[i], simulated[i]);

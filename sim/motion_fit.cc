@@ -58,12 +58,14 @@ struct RowSensitivity {
   double measured_sd = 0.0;
 };
 
-std::vector<RowSensitivity> Sensitivities(const RobotModel& model, double settle_s) {
+std::vector<RowSensitivity> Sensitivities(const RobotModel& model,
+                                          const std::array<motion::MotionTable, 3>& tables,
+                                          double settle_s) {
   const RobotModel quiet = Quiet(model);
   constexpr double kDt = 0.01, kDs = 0.05;
   std::vector<RowSensitivity> rows;
   for (motion::MotionKind kind : motion::kMotionKinds) {
-    for (const motion::MotionRow& row : motion::ThesisMotionTables()[static_cast<int>(kind)].rows) {
+    for (const motion::MotionRow& row : tables[static_cast<int>(kind)].rows) {
       auto q = [&](const RunDeviation& d) {
         return Quantity(kind, SimulateRun(quiet, kind, row.t_s, d, settle_s));
       };
@@ -107,13 +109,36 @@ const motion::MotionRow& TurnRow(double t_s) {
   return motion::ThesisMotionTables()[0].rows.front();
 }
 
+// Stage 3: the thesis's battery observation, solved for the driver's drop and the nominal level.
+void FitBattery(RobotModel* model, double settle_s, MotionFitReport* out, std::ostream& log) {
+  out->full_factor = FactorForTurn(*model, TurnRow(0.6).deg_mean, settle_s);
+  out->low_factor = FactorForTurn(*model, TurnRow(0.4).deg_mean, settle_s);
+  BatteryModel& b = model->battery;
+  const double v_low = b.empty_v + (b.full_v - b.empty_v) * b.low_level;
+  const double span = (b.full_v - v_low) / (out->full_factor - out->low_factor);  // V_nom - drop
+  const double drop = b.full_v - out->full_factor * span;
+  const double nominal_level = (drop + span - b.empty_v) / (b.full_v - b.empty_v);
+  RobotModel with_battery = *model;
+  with_battery.motor.driver_drop_v = drop;
+  with_battery.battery.nominal_level = nominal_level;
+  out->battery_ok = out->full_factor > out->low_factor && with_battery.IsValid(nullptr);
+  if (out->battery_ok) *model = with_battery;
+  log << "battery: a 0.5 s turn matches the 0.6 s row at supply x" << out->full_factor
+      << " and the 0.4 s row at x" << out->low_factor << "; "
+      << (out->battery_ok ? "driver drop " + std::to_string(drop) + " V, nominal level " +
+                                std::to_string(nominal_level)
+                          : std::string("no physical drop and nominal level fit; kept"))
+      << "\n";
+}
+
 }  // namespace
 
-double MotionMeanCost(const RobotModel& model, double settle_s) {
+double MotionMeanCost(const RobotModel& model, const std::array<motion::MotionTable, 3>& tables,
+                      double settle_s) {
   const RobotModel quiet = Quiet(model);
   double cost = 0.0;
   for (motion::MotionKind kind : motion::kMotionKinds) {
-    for (const motion::MotionRow& row : motion::ThesisMotionTables()[static_cast<int>(kind)].rows) {
+    for (const motion::MotionRow& row : tables[static_cast<int>(kind)].rows) {
       motion::MotionRow simulated;
       const motion::MotionMeasure m = SimulateRun(quiet, kind, row.t_s, {}, settle_s);
       simulated.deg_mean = m.deg;
@@ -136,7 +161,7 @@ RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& optio
   RobotModel model = start;
 
   // 1. Means.
-  const double before = MotionMeanCost(model, options.settle_s);
+  const double before = MotionMeanCost(model, options.tables, options.settle_s);
   // Nelder-Mead stalls on this piecewise-smooth cost; restarting from the best point with a
   // fresh simplex is the usual cure.
   NelderMeadOptions nm;
@@ -149,7 +174,9 @@ RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& optio
     const NelderMeadResult means = MinimizeNelderMead(
         [&](const std::vector<double>& candidate_x) {
           const RobotModel candidate = DecodeMeans(model, candidate_x);
-          return candidate.IsValid(nullptr) ? MotionMeanCost(candidate, options.settle_s) : 1e12;
+          return candidate.IsValid(nullptr)
+                     ? MotionMeanCost(candidate, options.tables, options.settle_s)
+                     : 1e12;
         },
         means_x, nm);
     evaluations += means.evaluations;
@@ -161,10 +188,14 @@ RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& optio
         << " evaluations\n";
   }
   model = DecodeMeans(model, means_x);
-  log << "means: cost " << before << " -> " << best_cost << " over 30 rows\n";
+  int row_count = 0;
+  for (const motion::MotionTable& table : options.tables) {
+    row_count += static_cast<int>(table.rows.size());
+  }
+  log << "means: cost " << before << " -> " << best_cost << " over " << row_count << " rows\n";
 
   // 2. Spread, each kind of primitive on its own.
-  const std::vector<RowSensitivity> rows = Sensitivities(model, options.settle_s);
+  const std::vector<RowSensitivity> rows = Sensitivities(model, options.tables, options.settle_s);
   for (motion::MotionKind kind : motion::kMotionKinds) {
     CommandVariation& variation = model.variation[static_cast<int>(kind)];
     auto spread_cost = [&](const std::vector<double>& x) {
@@ -203,28 +234,14 @@ RobotModel FitMotionModel(const RobotModel& start, const MotionFitOptions& optio
   // 3. Battery.
   MotionFitReport local;
   MotionFitReport& out = report ? *report : local;
-  out.full_factor = FactorForTurn(model, TurnRow(0.6).deg_mean, options.settle_s);
-  out.low_factor = FactorForTurn(model, TurnRow(0.4).deg_mean, options.settle_s);
-  BatteryModel& b = model.battery;
-  const double v_low = b.empty_v + (b.full_v - b.empty_v) * b.low_level;
-  const double span = (b.full_v - v_low) / (out.full_factor - out.low_factor);  // V_nom - drop
-  const double drop = b.full_v - out.full_factor * span;
-  const double nominal_level = (drop + span - b.empty_v) / (b.full_v - b.empty_v);
-  RobotModel with_battery = model;
-  with_battery.motor.driver_drop_v = drop;
-  with_battery.battery.nominal_level = nominal_level;
-  out.battery_ok = out.full_factor > out.low_factor && with_battery.IsValid(nullptr);
-  if (out.battery_ok) model = with_battery;
-  log << "battery: a 0.5 s turn matches the 0.6 s row at supply x" << out.full_factor
-      << " and the 0.4 s row at x" << out.low_factor << "; "
-      << (out.battery_ok ? "driver drop " + std::to_string(drop) + " V, nominal level " +
-                               std::to_string(nominal_level)
-                         : std::string("no physical drop and nominal level fit; kept"))
-      << "\n";
-
   out.mean_cost_before = before;
-  out.mean_cost_after = MotionMeanCost(model, options.settle_s);
   out.evaluations = evaluations;
+  if (options.fit_battery) {
+    FitBattery(&model, options.settle_s, &out, log);
+  } else {
+    log << "battery: kept as it was (the tables were measured at the model's nominal level)\n";
+  }
+  out.mean_cost_after = MotionMeanCost(model, options.tables, options.settle_s);
   out.log = log.str();
   return model;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@ struct MotionTable {
 const std::array<MotionTable, 3>& ThesisMotionTables();
 // Parses the CSV format above; throws io::InputError naming `origin` and the line.
 std::array<MotionTable, 3> ParseMotionTablesCsv(const std::string& text, const std::string& origin);
+// A robot's own tables: `dir`/turn.csv, arc.csv and straight.csv as `otslam characterize --out`
+// writes them (RowsToCsv), durations increasing. Throws io::InputError naming the file and line.
+std::array<MotionTable, 3> LoadMotionTables(const std::filesystem::path& dir);
 
 // The quantity the bar compares: degrees for turn and arc, centimetres for straight.
 struct BarQuantity {
@@ -60,8 +64,19 @@ BarVerdict CheckBar(MotionKind kind, const MotionRow& measured, const MotionRow&
 // CSV with the header t_s,deg_mean,deg_sd,cm_mean,cm_sd (what characterize writes).
 std::string RowsToCsv(const std::vector<MotionRow>& rows);
 // The table in the thesis's form, reproduced beside measured, with the bar's verdict per row;
-// `reproduced_by` heads the reproduced columns ("simulated", "this robot").
+// `reproduced_by` heads the reproduced columns ("simulated", "this robot"), `measured_by` the
+// measured ones ("thesis", "yours").
 std::string FormatComparison(MotionKind kind, const std::vector<MotionRow>& reproduced,
-                             const std::string& reproduced_by);
+                             const std::string& reproduced_by, const MotionTable& measured,
+                             const std::string& measured_by);
+
+// How many reproduced rows meet the bar against the measured row of the same duration, and how
+// many had one to be held against.
+struct BarCount {
+  int met = 0;
+  int compared = 0;
+};
+BarCount CountBar(MotionKind kind, const MotionTable& measured,
+                  const std::vector<MotionRow>& reproduced);
 
 }  // namespace otslam::motion

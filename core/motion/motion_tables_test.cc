@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "core/io/input_error.h"
 #include "core/motion/motion_measure.h"
@@ -41,6 +45,62 @@ TEST(MotionTables, BadCsvIsNamedWithItsLine) {
   EXPECT_THROW(
       ParseMotionTablesCsv("table,t_s,deg_mean,deg_sd,cm_mean,cm_sd\nspin,0.1,1,1,2,3\n", "t.csv"),
       io::InputError);
+}
+
+// A robot's own tables, as `otslam characterize --out` writes them, read back.
+class OwnTables : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::create_directories(dir_);
+    const std::vector<MotionRow> rows = {{0.1, 8.0, 1.5, 0.2, 0.1, true},
+                                         {0.2, 21.0, 1.25, 0.5, 0.2, true}};
+    for (const char* name : {"turn", "arc", "straight"}) Write(name, RowsToCsv(rows));
+  }
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / (name + ".csv")) << text;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(OwnTables, ReadBackWhatCharacterizeWrites) {
+  const auto tables = LoadMotionTables(dir_);
+  const MotionTable& arc = tables[static_cast<int>(MotionKind::kArc)];
+  EXPECT_EQ(arc.kind, MotionKind::kArc);
+  ASSERT_EQ(arc.rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(arc.rows[1].t_s, 0.2);
+  EXPECT_DOUBLE_EQ(arc.rows[1].deg_mean, 21.0);
+  EXPECT_DOUBLE_EQ(arc.rows[1].deg_sd, 1.25);
+  // The rows are matched by duration: one reproduced row meets the bar, the other has no
+  // measured row to be held against.
+  const BarCount count =
+      CountBar(MotionKind::kArc, arc, {{0.1, 9.0, 1.0, 0, 0, true}, {0.3, 30.0, 1.0, 0, 0, true}});
+  EXPECT_EQ(count.met, 1);
+  EXPECT_EQ(count.compared, 1);
+}
+
+TEST_F(OwnTables, BadFilesAreNamedWithTheirLine) {
+  auto message = [&] {
+    try {
+      LoadMotionTables(dir_);
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.2,1,1,1,1\n0.1,1,1,1,1\n");
+  EXPECT_THAT(message(), HasSubstr("arc.csv:3"));
+  EXPECT_THAT(message(), HasSubstr("increasing order"));
+  Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.1,1,-1,1,1\n");
+  EXPECT_THAT(message(), HasSubstr("standard deviations >= 0"));
+  Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.1,,,1,1\n");
+  EXPECT_THAT(message(), HasSubstr("expected the degree columns"));
+  Write("arc", "t,deg\n");
+  EXPECT_THAT(message(), HasSubstr("arc.csv:1"));
+  std::filesystem::remove(dir_ / "straight.csv");
+  Write("arc", RowsToCsv({{0.1, 8.0, 1.5, 0.2, 0.1, true}}));
+  EXPECT_THAT(message(), HasSubstr("straight.csv: cannot be read"));
 }
 
 TEST(MotionTables, TheBarUsesTheLargerOfSdAndTheFloor) {

@@ -4,7 +4,8 @@
 // camera, on a real robot (--backend pi or remote) through a USB camera on a stand
 // (--overhead-camera N), both by core/motion/overhead_rig.h. With --ground-truth (simulator
 // only) it reads the simulator's true poses instead. Prints the three tables beside the
-// thesis's and, with --out, writes turn.csv, arc.csv and straight.csv.
+// thesis's (or with --tables beside a robot's own) and, with --out, writes turn.csv, arc.csv
+// and straight.csv.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,6 +51,10 @@ struct CharacterizeArgs {
   double floor_marker_size_cm = 10.0;
   bool check_rig = false;
   std::uint64_t seed = 0;  // simulator: 0 keeps the scenario's
+  std::string tables;      // --tables: empty, the thesis's
+  // What the tables are held against, and its columns' heading.
+  std::array<motion::MotionTable, 3> measured = motion::ThesisMotionTables();
+  std::string measured_by = "thesis";
 };
 
 const char* kYExplanation =
@@ -62,26 +67,30 @@ const char* kYExplanation =
 
 using Tables = std::array<std::vector<motion::MotionRow>, 3>;
 
-int RowsMeetingTheBar(const Tables& tables) {
-  int met = 0;
-  for (motion::MotionKind kind : motion::kMotionKinds) {
-    const auto& rows = tables[static_cast<int>(kind)];
-    const auto& measured = motion::ThesisMotionTables()[static_cast<int>(kind)].rows;
-    for (size_t i = 0; i < rows.size() && i < measured.size(); ++i) {
-      met += motion::CheckBar(kind, measured[i], rows[i]).ok() ? 1 : 0;
-    }
+motion::BarCount RowsMeetingTheBar(const Tables& tables, const CharacterizeArgs& args) {
+  motion::BarCount total;
+  for (const motion::MotionTable& measured : args.measured) {
+    const motion::BarCount count =
+        motion::CountBar(measured.kind, measured, tables[static_cast<int>(measured.kind)]);
+    total.met += count.met;
+    total.compared += count.compared;
   }
-  return met;
+  return total;
 }
 
 // `robot`: what the tables measured ("simulated", "this robot"), for the column heading.
-int Report(const Tables& tables, const std::string& robot, const std::string& out) {
-  for (motion::MotionKind kind : motion::kMotionKinds) {
+int Report(const Tables& tables, const std::string& robot, const CharacterizeArgs& args) {
+  for (const motion::MotionTable& measured : args.measured) {
     std::printf("%s\n",
-                motion::FormatComparison(kind, tables[static_cast<int>(kind)], robot).c_str());
+                motion::FormatComparison(measured.kind, tables[static_cast<int>(measured.kind)],
+                                         robot, measured, args.measured_by)
+                    .c_str());
   }
-  std::printf("bar: %d of 30 rows meet it (mean within max(sd, 2 deg / 1 cm), sd within x2)\n%s",
-              RowsMeetingTheBar(tables), robot == "simulated" ? kYExplanation : "");
+  const motion::BarCount bar = RowsMeetingTheBar(tables, args);
+  std::printf("bar: %d of %d rows meet it (mean within max(sd, 2 deg / 1 cm), sd within x2)\n%s",
+              bar.met, bar.compared,
+              robot == "simulated" && args.tables.empty() ? kYExplanation : "");
+  const std::string& out = args.out;
   if (!out.empty()) {
     std::filesystem::create_directories(out);
     for (motion::MotionKind kind : motion::kMotionKinds) {
@@ -129,7 +138,8 @@ int CheckRig(const motion::OverheadCamera& overhead, const motion::FloorReferenc
 
 // `measured` (may be empty) hears the result before the tables are printed.
 int RunRig(const motion::CharacterizationRig& rig, const motion::CharacterizationOptions& options,
-           const motion::FloorReference& floor, const std::string& robot, const std::string& out,
+           const motion::FloorReference& floor, const std::string& robot,
+           const CharacterizeArgs& args,
            const std::function<void(const motion::CharacterizationResult&)>& measured = {}) {
   auto result = motion::RunCameraCharacterization(
       rig, options, [](motion::MotionKind kind, const motion::MotionRow& row) {
@@ -145,7 +155,7 @@ int RunRig(const motion::CharacterizationRig& rig, const motion::Characterizatio
       "runs per row (%d runs left out: marker not seen)\n\n",
       floor.camera_height_m, options.runs, result->runs_without_marker);
   if (measured) measured(*result);
-  return Report(result->tables, robot, out);
+  return Report(result->tables, robot, args);
 }
 
 #ifdef OTSLAM_HAVE_SIM
@@ -153,7 +163,8 @@ int RunRig(const motion::CharacterizationRig& rig, const motion::Characterizatio
 // itself adds (camera calibration, the floor's plane, the back marker's detection and pose),
 // apart from the model's and the runs' chance.
 void ReportAgainstTheTruth(const Tables& camera, const Tables& truth,
-                           const std::vector<double>& battery_levels) {
+                           const std::vector<double>& battery_levels,
+                           const CharacterizeArgs& args) {
   if (truth[0].empty()) {
     std::printf("(runs were left out: the camera's rows cannot be held against the truth)\n\n");
     return;
@@ -170,11 +181,12 @@ void ReportAgainstTheTruth(const Tables& camera, const Tables& truth,
     }
   }
   std::printf(
-      "the same runs on the simulator's ground truth: %d of 30 rows meet the bar (the camera's: "
+      "the same runs on the simulator's ground truth: %d of %d rows meet the bar (the camera's: "
       "%d); camera minus truth, largest over the rows: mean %.2f deg, %.2f cm; sd %.2f deg, "
       "%.2f cm; battery at %.3f at the first run's start, %.3f at the last's\n\n",
-      RowsMeetingTheBar(truth), RowsMeetingTheBar(camera), mean_deg, mean_cm, sd_deg, sd_cm,
-      battery_levels.front(), battery_levels.back());
+      RowsMeetingTheBar(truth, args).met, RowsMeetingTheBar(truth, args).compared,
+      RowsMeetingTheBar(camera, args).met, mean_deg, mean_cm, sd_deg, sd_cm, battery_levels.front(),
+      battery_levels.back());
 }
 
 int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot, std::uint64_t seed,
@@ -186,10 +198,11 @@ int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot, std::uin
     experiment.battery_level = robot.ground_truth().battery_level;
     std::array<std::vector<motion::MotionRow>, 3> tables;
     for (motion::MotionKind kind : motion::kMotionKinds) {
-      tables[static_cast<int>(kind)] = sim::SimulateMotionTable(robot.model(), kind, experiment);
+      tables[static_cast<int>(kind)] = sim::SimulateMotionTable(
+          robot.model(), motion::ThesisMotionTables()[static_cast<int>(kind)], experiment);
     }
     std::printf("motion measured on the simulator's ground truth, %d runs per row\n\n", args.runs);
-    return Report(tables, "simulated", args.out);
+    return Report(tables, "simulated", args);
   }
   options.detector.marker_side_m = robot.model().back_marker.side_m;
   sim::SimOverheadOptions rig_options;
@@ -201,12 +214,12 @@ int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot, std::uin
   }
   PrintFloor("(simulated)", rig->floor, args.floor);
   if (args.check_rig) return CheckRig(rig->rig.overhead, rig->floor, options);
-  return RunRig(rig->rig, options, rig->floor, "simulated", args.out,
+  return RunRig(rig->rig, options, rig->floor, "simulated", args,
                 [&](const motion::CharacterizationResult& result) {
                   ReportAgainstTheTruth(
                       result.tables,
                       sim::TrueTablesOfTheRuns(*rig, robot, options, result.runs_without_marker),
-                      rig->truth->battery_levels);
+                      rig->truth->battery_levels, args);
                 });
 }
 #endif
@@ -282,7 +295,7 @@ int CharacterizeWithUsbCamera(const CharacterizeArgs& args, const Context& conte
   }
   rig.robot = robot->get();
   rig.reposition = AskForTheStart;
-  return RunRig(rig, options, *floor, "this robot", args.out);
+  return RunRig(rig, options, *floor, "this robot", args);
 }
 
 int Characterize(const CharacterizeArgs& args, const Context& context) {
@@ -352,6 +365,9 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
                   "The backend's config (sim: a scenario file, default "
                   "scenarios/characterize.yaml; pi: the pin file, default the K0073's pins)");
   sub->add_option("--out", args->out, "Write turn.csv, arc.csv and straight.csv here");
+  sub->add_option("--tables", args->tables,
+                  "Hold the tables against your robot's instead of the thesis's: a directory "
+                  "with turn.csv, arc.csv and straight.csv as --out writes them");
   sub->add_option("--runs", args->runs, "Runs per duration")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
@@ -386,7 +402,13 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
                 "and stop: nothing moves (a real robot is not even opened)");
   sub->callback([&context, args] {
     args->floor.side_m = args->floor_marker_size_cm / 100.0;
-    context.action = [&context, args] { return Characterize(*args, context); };
+    context.action = [&context, args] {
+      if (!args->tables.empty()) {
+        args->measured = motion::LoadMotionTables(args->tables);
+        args->measured_by = "yours";
+      }
+      return Characterize(*args, context);
+    };
   });
 }
 
