@@ -122,6 +122,8 @@ TEST(CharacterizeOnARealRobot, OptionsThatCannotWorkAreRefused) {
     {{"--backend", "lego", "--overhead-camera", camera}, "no backend 'lego' in this build"},
     {{"--backend", "pi", "--overhead-camera", camera, "--seed", "3"},
      "--seed is the simulator's only"},
+    {{"--backend", "pi", "--overhead-camera", camera, "--tables", "/no/such/dir"},
+     "/no/such/dir/turn.csv: cannot be read"},
 #if OTSLAM_HAVE_SIM
     {{"--backend", "sim", "--overhead-camera", camera},
      "--overhead-camera and --overhead-calibration are for a real robot"},
@@ -169,6 +171,25 @@ TEST(CharacterizeGroundTruth, TheSeedPicksTheRuns) {
   const std::string five = tables("5");
   EXPECT_EQ(tables("5"), five);
   EXPECT_NE(tables("6"), five);
+}
+
+// The tables --out writes, held with --tables against the very same runs (same seed), meet the
+// bar on every row; other runs (another seed) are held against them row by row, not against the
+// thesis's.
+TEST(CharacterizeGroundTruth, HoldsTheTablesAgainstTheOnesItWrote) {
+  const std::string dir = ::testing::TempDir() + "/own_tables";
+  auto run = [&](const std::string& seed, const std::string& option) {
+    const Outcome out =
+        Characterize({"--backend", "sim", "--ground-truth", "--runs", "5", "--seed", seed,
+                      "--config", OTSLAM_SOURCE_DIR "/scenarios/characterize.yaml", option, dir});
+    EXPECT_EQ(out.exit_code, kExitOk) << out.errors;
+    return out.output;
+  };
+  EXPECT_THAT(run("5", "--out"), HasSubstr("|| thesis deg"));
+  const std::string same = run("5", "--tables");
+  EXPECT_THAT(same, HasSubstr("|| yours  deg"));
+  EXPECT_THAT(same, HasSubstr("bar: 30 of 30 rows meet it"));
+  EXPECT_THAT(run("6", "--tables"), Not(HasSubstr("bar: 30 of 30")));
 }
 #endif
 
