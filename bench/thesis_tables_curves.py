@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""How closely a smooth curve can follow the thesis's timing tables, and what its slopes say.
+"""How closely simple smooth curves follow the thesis's timing tables, one curve per table.
 
-For each table (turn, arc, straight) a polynomial in the duration is fitted under the cost that
-`otslam fit-motion` minimises (each row's error over its bar tolerance, squared, plus a steep
-penalty beyond 0.8 of the tolerance; iteratively reweighted least squares). It prints each row's
-error in tolerances, the cost, and the curve's slope (what one more second adds) along the
-durations. A robot running under the same conditions every time cannot have a slope that falls
-once it is up to speed (docs/motion-model.md, "What the rows themselves say").
-Usage: bench/thesis_tables_curves.py [DEGREE ...]   (default 2 3 4)
+Each curve is fitted under the cost `otslam fit-motion` minimises (each row's error over its bar
+tolerance, squared, plus a steep penalty beyond 0.8 of the tolerance): first a first-order
+response, rate * (t - tau * (1 - exp(-t / tau))) + offset (Nelder-Mead), then polynomials in the
+duration (iteratively reweighted least squares). It prints each row's error in tolerances and
+the cost; a row within its tolerance meets the bar's mean test (docs/motion-model.md, "What the
+rows themselves say").
+Usage: bench/thesis_tables_curves.py [DEGREE ...]   (default 2 3)
 """
+import math
 import pathlib
 import sys
 
@@ -64,24 +65,88 @@ def fit(rows, degree):
         weights = [w * (1 + 20 * max(0.0, abs(e) - 0.8) ** 2) for w, e in zip(weights, errors)]
         total = sum(weights)
         weights = [w * len(weights) / total for w in weights]
-    cost = sum(e * e + 20 * max(0.0, abs(e) - 0.8) ** 2 for e in errors)
-    return c, errors, cost
+    return c, errors, cost_of(errors)
+
+
+def cost_of(errors):
+    return sum(e * e + 20 * max(0.0, abs(e) - 0.8) ** 2 for e in errors)
+
+
+def nelder_mead(f, x, step, iterations=3000):
+    n = len(x)
+    points = [x] + [[x[j] + (step if j == i else 0.0) for j in range(n)] for i in range(n)]
+    values = [f(p) for p in points]
+    for _ in range(iterations):
+        order = sorted(range(n + 1), key=lambda i: values[i])
+        points, values = [points[i] for i in order], [values[i] for i in order]
+        centre = [sum(p[j] for p in points[:-1]) / n for j in range(n)]
+        towards = lambda k: [centre[j] + k * (points[-1][j] - centre[j]) for j in range(n)]
+        reflected = towards(-1.0)
+        fr = f(reflected)
+        if fr < values[0]:
+            expanded = towards(-2.0)
+            fe = f(expanded)
+            points[-1], values[-1] = (expanded, fe) if fe < fr else (reflected, fr)
+        elif fr < values[-2]:
+            points[-1], values[-1] = reflected, fr
+        else:
+            contracted = towards(0.5)
+            fc = f(contracted)
+            if fc < values[-1]:
+                points[-1], values[-1] = contracted, fc
+            else:
+                for i in range(1, n + 1):
+                    points[i] = [points[0][j] + 0.5 * (points[i][j] - points[0][j]) for j in range(n)]
+                    values[i] = f(points[i])
+    best = min(range(n + 1), key=lambda i: values[i])
+    return points[best], values[best]
+
+
+def first_order(x, t):
+    rate, tau = math.exp(x[0]), math.exp(x[1])
+    return rate * (t - tau * (1 - math.exp(-t / tau))) + x[2]
+
+
+def fit_first_order(rows):
+    def cost(x):
+        return cost_of([(first_order(x, t) - m) / tol for t, m, tol in rows])
+
+    best = None
+    for rate in (50.0, 150.0):
+        for tau in (0.03, 0.1, 0.3):
+            x, value = nelder_mead(cost, [math.log(rate), math.log(tau), 0.0], 0.3)
+            x, value = nelder_mead(cost, x, 0.1)
+            if best is None or value < best[1]:
+                best = (x, value)
+    x = best[0]
+    return x, [(first_order(x, t) - m) / tol for t, m, tol in rows]
+
+
+def print_errors(kind, errors):
+    print(f"  {kind:8s} cost {cost_of(errors):6.2f}, worst {max(map(abs, errors)):.2f} tolerances; "
+          f"errors {' '.join(f'{e:+.2f}' for e in errors)}")
 
 
 def main():
-    degrees = [int(d) for d in sys.argv[1:]] or [2, 3, 4]
+    degrees = [int(d) for d in sys.argv[1:]] or [2, 3]
     tables = read_tables()
+    print("first-order response")
+    total = 0.0
+    for kind, rows in tables.items():
+        x, errors = fit_first_order(rows)
+        total += cost_of(errors)
+        print_errors(kind, errors)
+        unit = "cm/s" if kind == "straight" else "deg/s"
+        print(f"  {'':8s} rate {math.exp(x[0]):.1f} {unit}, tau {math.exp(x[1]):.3f} s, "
+              f"offset {x[2]:+.2f}")
+    print(f"  total cost {total:.2f} over 30 rows")
     for degree in degrees:
         total = 0.0
         print(f"degree {degree}")
         for kind, rows in tables.items():
-            c, errors, cost = fit(rows, degree)
+            _, errors, cost = fit(rows, degree)
             total += cost
-            slope = [sum(j * c[j] * t ** (j - 1) for j in range(1, degree + 1)) for t, _, _ in rows]
-            unit = "cm/s" if kind == "straight" else "deg/s"
-            print(f"  {kind:8s} cost {cost:6.2f}, worst {max(map(abs, errors)):.2f} tolerances; "
-                  f"errors {' '.join(f'{e:+.2f}' for e in errors)}")
-            print(f"  {'':8s} slope ({unit}) at 0.1..1.0 s: {' '.join(f'{s:.0f}' for s in slope)}")
+            print_errors(kind, errors)
         print(f"  total cost {total:.2f} over 30 rows")
 
 
