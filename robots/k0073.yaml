@@ -1,7 +1,8 @@
 # Robot model of the UCTRONICS K0073, fitted by `otslam fit-motion` to the thesis's
 # timing tables (Tables 3.3-3.5, core/motion/data/thesis_motion_tables.csv) and its battery
 # observation, starting from robots/k0073.yaml (1000 evaluations of the means). Fields: robots/README.md.
-# Bar with 30 runs per row: 23 of 30 rows.
+# Bar with 30 runs per row: 23 of 30 rows when fitted (rows seeded seed + row); 20 of 30 with
+# each row drawing apart (sim::RowSeed, session 16).
 name: UCTRONICS K0073
 chassis:
   length_m: 0.23

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "sim/random_streams.h"
 #include "sim/sim_robot.h"
 #include "sim/square_room.h"
 
@@ -45,13 +47,18 @@ motion::MotionMeasure SimulateRun(const RobotModel& model, motion::MotionKind ki
                                   model.back_marker.position_m);
 }
 
+std::uint64_t RowSeed(std::uint64_t seed, motion::MotionKind kind, size_t row) {
+  return RandomStream(seed, std::string("motion-table/") + motion::MotionKindName(kind) + "/" +
+                                std::to_string(row))();
+}
+
 std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model,
                                                    const motion::MotionTable& measured,
                                                    const MotionExperimentOptions& options) {
   std::vector<motion::MotionRow> rows;
   for (size_t i = 0; i < measured.rows.size(); ++i) {
     MotionExperimentOptions row_options = options;
-    row_options.seed = options.seed + i;
+    row_options.seed = RowSeed(options.seed, measured.kind, i);
     const double t = measured.rows[i].t_s;
     rows.push_back(motion::Summarize(t, SimulateMotionRuns(model, measured.kind, t, row_options)));
   }

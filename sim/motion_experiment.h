@@ -16,7 +16,7 @@ namespace otslam::sim {
 
 struct MotionExperimentOptions {
   int runs = 10;                // per duration, as in the thesis
-  std::uint64_t seed = 1;       // each duration gets its own robot seeded seed + row index
+  std::uint64_t seed = 1;       // SimulateMotionTable: each row its own robot, seeded RowSeed
   double battery_level = -1.0;  // < 0: the model's nominal level
   double settle_s = 0.5;        // wait after the primitive before measuring
 };
@@ -36,7 +36,13 @@ struct RunDeviation {
 motion::MotionMeasure SimulateRun(const RobotModel& model, motion::MotionKind kind, double t_s,
                                   const RunDeviation& deviation, double settle_s = 0.5);
 
-// The whole table of `measured`'s kind at its durations.
+// The seed of row `row`'s robot in a table of `kind`: drawn from the stream
+// "motion-table/<kind>/<row>" of `seed` (sim/random_streams.h), so that the rows of one table,
+// the three tables and the tables of neighbouring seeds all draw apart, as separate runs of a real
+// experiment do.
+std::uint64_t RowSeed(std::uint64_t seed, motion::MotionKind kind, size_t row);
+
+// The whole table of `measured`'s kind at its durations, each row on its own robot (RowSeed).
 std::vector<motion::MotionRow> SimulateMotionTable(const RobotModel& model,
                                                    const motion::MotionTable& measured,
                                                    const MotionExperimentOptions& options);

@@ -15,18 +15,18 @@ namespace {
 RobotModel DefaultModel() { return LoadRobotModel(OTSLAM_SOURCE_DIR "/robots/k0073.yaml"); }
 
 // The bar on the default (fitted) robot model: every row of Tables 3.3, 3.4 and 3.5,
-// simulated on ground truth with 20 runs per row and a seed the fit did not see. The model does
-// not meet it on every row yet (README, "What works today"): this test prints each row that
-// misses and holds the fitted model to the number of rows it met when it was fitted, so a
-// change that loses rows fails here. The fit met 23 of 30 with the fit's check seed and 23 with
-// this one; the guard leaves one row of slack for the last bits that differ between the
-// debug, release and sanitizer builds.
-constexpr int kRowsMeetingTheBar = 22;
+// simulated on ground truth with 100 runs per row and a seed the fit did not see. The model does
+// not meet it on every row (README, "What works today"; docs/motion-model.md says why): this
+// test prints each row that misses and holds the model to the rows it meets, so a change that
+// loses rows fails here. It meets 25 of 30 at this seed (22-26 over seeds 1, 1000, 2000 and
+// 3000); the guard leaves one row of slack for the last bits that differ between the debug,
+// release and sanitizer builds.
+constexpr int kRowsMeetingTheBar = 24;
 
 TEST(MotionTables, DefaultModelAgainstTheBar) {
   const RobotModel model = DefaultModel();
   MotionExperimentOptions options;
-  options.runs = 20;
+  options.runs = 100;
   options.seed = 1000;
   int met = 0;
   for (motion::MotionKind kind : motion::kMotionKinds) {

@@ -395,7 +395,7 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
       ->check(CLI::Range(1.0, 100.0));
   sub->add_option("--seed", args->seed,
                   "Simulator: the seed of the runs' chance (default: the scenario's; on ground "
-                  "truth each row's runs draw from seed + row)")
+                  "truth each row's runs draw apart, from a seed of their own derived from it)")
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   sub->add_flag("--check-rig", args->check_rig,
                 "Measure the floor, look for the back marker once, print what the camera sees "
