@@ -34,7 +34,7 @@ std::array<motion::MotionTable, 3> Tables(const RobotModel& model, int runs, std
   for (const motion::MotionTable& thesis : motion::ThesisMotionTables()) {
     MotionExperimentOptions options;
     options.runs = runs;
-    options.seed = seed + 100 * static_cast<int>(thesis.kind);  // each kind its own draws
+    options.seed = seed;
     tables[static_cast<int>(thesis.kind)] = {thesis.kind,
                                              SimulateMotionTable(model, thesis, options)};
   }
@@ -53,17 +53,26 @@ TEST(FitMotion, MeetsTheBarOnTheTablesOfAnotherRobot) {
   EXPECT_LT(report.mean_cost_after, 5.0);
   EXPECT_EQ(fitted.battery.nominal_level, start.battery.nominal_level);
 
-  int met = 0;
-  const auto check = Tables(fitted, 30, 1000);  // draws the fit did not see
-  for (const motion::MotionTable& measured : options.tables) {
-    met +=
-        motion::CountBar(measured.kind, measured, check[static_cast<int>(measured.kind)].rows).met;
-  }
-  std::printf("%d of 30 rows meet the bar\n", met);
-  // 30 in the release build (the default model on the thesis's tables: 23); one row of slack for
-  // the last bits that differ between the debug, release and sanitizer builds, as in
+  // Held against the same tables with draws the fit did not see: the fitted model meets about
+  // as many rows as the robot that made them (ten runs a row scatter; a correct model does not
+  // always meet all 30, bench/tables_consistency.sh).
+  auto rows_met = [&](const RobotModel& model) {
+    const auto check = Tables(model, 100, 1000);
+    int met = 0;
+    for (const motion::MotionTable& measured : options.tables) {
+      met += motion::CountBar(measured.kind, measured, check[static_cast<int>(measured.kind)].rows)
+                 .met;
+    }
+    return met;
+  };
+  const int fitted_rows = rows_met(fitted), true_rows = rows_met(AnotherRobot());
+  std::printf("rows meeting the bar: fitted model %d of 30, the robot itself %d\n", fitted_rows,
+              true_rows);
+  EXPECT_GE(fitted_rows, true_rows - 1);
+  // 30 in the release build (the default model on the thesis's tables: 22-26); one row of slack
+  // for the last bits that differ between the debug, release and sanitizer builds, as in
   // MotionTables.DefaultModelAgainstTheBar.
-  EXPECT_GE(met, 29);
+  EXPECT_GE(fitted_rows, 29);
 }
 
 }  // namespace
