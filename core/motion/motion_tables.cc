@@ -114,15 +114,17 @@ std::array<MotionTable, 3> LoadMotionTables(const std::filesystem::path& dir) {
   for (MotionKind kind : kMotionKinds) {
     const std::filesystem::path file = dir / (std::string(MotionKindName(kind)) + ".csv");
     std::ifstream in(file);
-    if (!in)
+    if (!in) {
       throw io::InputError(file, 0, "",
-                           "cannot be read (expected turn.csv, arc.csv and "
-                           "straight.csv as `otslam characterize --out` writes)");
+                           "cannot be read (expected turn.csv, arc.csv and straight.csv as "
+                           "`otslam characterize --out` writes)");
+    }
     MotionTable& table = tables[static_cast<int>(kind)];
     table.kind = kind;
     int line_number = 0;
     for (std::string line; std::getline(in, line);) {
       ++line_number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();  // saved by a spreadsheet
       auto fail = [&](const std::string& why) { throw io::InputError(file, line_number, "", why); };
       if (line_number == 1) {
         if (line != "t_s,deg_mean,deg_sd,cm_mean,cm_sd") {

@@ -72,6 +72,9 @@ TEST_F(OwnTables, ReadBackWhatCharacterizeWrites) {
   EXPECT_DOUBLE_EQ(arc.rows[1].t_s, 0.2);
   EXPECT_DOUBLE_EQ(arc.rows[1].deg_mean, 21.0);
   EXPECT_DOUBLE_EQ(arc.rows[1].deg_sd, 1.25);
+  // A spreadsheet's line ends read the same.
+  Write("turn", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\r\n0.1,8,1.5,0.2,0.1\r\n");
+  EXPECT_DOUBLE_EQ(LoadMotionTables(dir_)[0].rows.at(0).cm_sd, 0.1);
   // The rows are matched by duration: one reproduced row meets the bar, the other has no
   // measured row to be held against.
   const BarCount count =
