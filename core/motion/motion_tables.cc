@@ -140,6 +140,10 @@ std::array<MotionTable, 3> LoadMotionTables(const std::filesystem::path& dir) {
         fail("expected the durations t_s in increasing order");
       }
       if (kind != MotionKind::kStraight && !row.has_deg) fail("expected the degree columns");
+      if (!(BarQuantityOf(kind, row).sd > 0)) {
+        fail(std::string("expected a ") + (kind == MotionKind::kStraight ? "cm_sd" : "deg_sd") +
+             " > 0: the bar and the fit compare spreads (at least two runs that differ)");
+      }
       table.rows.push_back(row);
     }
     if (table.rows.empty()) throw io::InputError(file, 0, "", "has no rows");

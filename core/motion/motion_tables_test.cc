@@ -97,6 +97,8 @@ TEST_F(OwnTables, BadFilesAreNamedWithTheirLine) {
   EXPECT_THAT(message(), HasSubstr("increasing order"));
   Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.1,1,-1,1,1\n");
   EXPECT_THAT(message(), HasSubstr("standard deviations >= 0"));
+  Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.1,5,0,1,1\n");
+  EXPECT_THAT(message(), HasSubstr("expected a deg_sd > 0"));
   Write("arc", "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n0.1,,,1,1\n");
   EXPECT_THAT(message(), HasSubstr("expected the degree columns"));
   Write("arc", "t,deg\n");
