@@ -184,6 +184,17 @@ BarCount CountBar(MotionKind kind, const MotionTable& measured,
   return count;
 }
 
+BarCount CountBar(const std::array<MotionTable, 3>& measured,
+                  const std::array<std::vector<MotionRow>, 3>& reproduced) {
+  BarCount total;
+  for (const MotionTable& table : measured) {
+    const BarCount count = CountBar(table.kind, table, reproduced[static_cast<int>(table.kind)]);
+    total.met += count.met;
+    total.compared += count.compared;
+  }
+  return total;
+}
+
 std::string RowsToCsv(const std::vector<MotionRow>& rows) {
   std::string out = "t_s,deg_mean,deg_sd,cm_mean,cm_sd\n";
   char line[160];

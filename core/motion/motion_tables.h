@@ -78,5 +78,8 @@ struct BarCount {
 };
 BarCount CountBar(MotionKind kind, const MotionTable& measured,
                   const std::vector<MotionRow>& reproduced);
+// The same over the three tables, `reproduced` indexed by MotionKind.
+BarCount CountBar(const std::array<MotionTable, 3>& measured,
+                  const std::array<std::vector<MotionRow>, 3>& reproduced);
 
 }  // namespace otslam::motion

@@ -52,9 +52,8 @@ struct CharacterizeArgs {
   bool check_rig = false;
   std::uint64_t seed = 0;  // simulator: 0 keeps the scenario's
   std::string tables;      // --tables: empty, the thesis's
-  // What the tables are held against, and its columns' heading.
+  // What the tables are held against: the thesis's, or those --tables names.
   std::array<motion::MotionTable, 3> measured = motion::ThesisMotionTables();
-  std::string measured_by = "thesis";
 };
 
 const char* kYExplanation =
@@ -67,15 +66,9 @@ const char* kYExplanation =
 
 using Tables = std::array<std::vector<motion::MotionRow>, 3>;
 
-motion::BarCount RowsMeetingTheBar(const Tables& tables, const CharacterizeArgs& args) {
-  motion::BarCount total;
-  for (const motion::MotionTable& measured : args.measured) {
-    const motion::BarCount count =
-        motion::CountBar(measured.kind, measured, tables[static_cast<int>(measured.kind)]);
-    total.met += count.met;
-    total.compared += count.compared;
-  }
-  return total;
+// The measured columns' heading.
+const char* MeasuredBy(const CharacterizeArgs& args) {
+  return args.tables.empty() ? "thesis" : "yours";
 }
 
 // `robot`: what the tables measured ("simulated", "this robot"), for the column heading.
@@ -83,10 +76,10 @@ int Report(const Tables& tables, const std::string& robot, const CharacterizeArg
   for (const motion::MotionTable& measured : args.measured) {
     std::printf("%s\n",
                 motion::FormatComparison(measured.kind, tables[static_cast<int>(measured.kind)],
-                                         robot, measured, args.measured_by)
+                                         robot, measured, MeasuredBy(args))
                     .c_str());
   }
-  const motion::BarCount bar = RowsMeetingTheBar(tables, args);
+  const motion::BarCount bar = motion::CountBar(args.measured, tables);
   std::printf("bar: %d of %d rows meet it (mean within max(sd, 2 deg / 1 cm), sd within x2)\n%s",
               bar.met, bar.compared,
               robot == "simulated" && args.tables.empty() ? kYExplanation : "");
@@ -180,13 +173,13 @@ void ReportAgainstTheTruth(const Tables& camera, const Tables& truth,
       sd_cm = std::max(sd_cm, std::abs(c.cm_sd - t.cm_sd));
     }
   }
+  const motion::BarCount truth_bar = motion::CountBar(args.measured, truth);
   std::printf(
       "the same runs on the simulator's ground truth: %d of %d rows meet the bar (the camera's: "
       "%d); camera minus truth, largest over the rows: mean %.2f deg, %.2f cm; sd %.2f deg, "
       "%.2f cm; battery at %.3f at the first run's start, %.3f at the last's\n\n",
-      RowsMeetingTheBar(truth, args).met, RowsMeetingTheBar(truth, args).compared,
-      RowsMeetingTheBar(camera, args).met, mean_deg, mean_cm, sd_deg, sd_cm, battery_levels.front(),
-      battery_levels.back());
+      truth_bar.met, truth_bar.compared, motion::CountBar(args.measured, camera).met, mean_deg,
+      mean_cm, sd_deg, sd_cm, battery_levels.front(), battery_levels.back());
 }
 
 int CharacterizeSim(const CharacterizeArgs& args, sim::SimRobot& robot, std::uint64_t seed,
@@ -405,7 +398,6 @@ void AddCharacterizeCommand(CLI::App& app, Context& context) {
     context.action = [&context, args] {
       if (!args->tables.empty()) {
         args->measured = motion::LoadMotionTables(args->tables);
-        args->measured_by = "yours";
       }
       return Characterize(*args, context);
     };

@@ -28,20 +28,18 @@ struct FitMotionArgs {
 motion::BarCount PrintTables(const sim::RobotModel& model,
                              const std::array<motion::MotionTable, 3>& measured,
                              const std::string& measured_by, int runs, std::uint64_t seed) {
-  motion::BarCount total;
   sim::MotionExperimentOptions options;
   options.runs = runs;
   options.seed = seed;
+  std::array<std::vector<motion::MotionRow>, 3> simulated;
   for (const motion::MotionTable& table : measured) {
-    const auto rows = sim::SimulateMotionTable(model, table, options);
+    auto& rows = simulated[static_cast<int>(table.kind)];
+    rows = sim::SimulateMotionTable(model, table, options);
     std::printf(
         "%s\n",
         motion::FormatComparison(table.kind, rows, "simulated", table, measured_by).c_str());
-    const motion::BarCount count = motion::CountBar(table.kind, table, rows);
-    total.met += count.met;
-    total.compared += count.compared;
   }
-  return total;
+  return motion::CountBar(measured, simulated);
 }
 
 }  // namespace
