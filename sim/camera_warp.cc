@@ -104,7 +104,8 @@ __attribute__((target("avx2"))) int RemapRowAvx2(const std::uint8_t* pixels, int
   for (; u + 8 <= width; u += 8) {
     const __m256i at = _mm256_madd_epi16(
         _mm256_loadu_si256(reinterpret_cast<const __m256i*>(xy + 2 * u)), to_offset);
-    if (!_mm256_testz_si256(_mm256_cmpgt_epi32(at, last), _mm256_cmpgt_epi32(at, last))) break;
+    const __m256i beyond = _mm256_cmpgt_epi32(at, last);
+    if (!_mm256_testz_si256(beyond, beyond)) break;
     const int* base = reinterpret_cast<const int*>(pixels);
     const __m256i top = _mm256_shuffle_epi8(_mm256_i32gather_epi32(base, at, 1), pair);
     const __m256i bottom =
